@@ -1,0 +1,16 @@
+add_library(fragsph_lib STATIC
+  core/cell_grid.cpp core/neighbor_list.cpp core/body.cpp
+  physics/strength.cpp physics/symmetry_planes.cpp physics/sph_passes.cpp physics/constitutive.cpp
+  solver/health.cpp solver/propagator.cpp solver/initial_state.cpp solver/run_loop.cpp
+  analysis/fragments.cpp
+  io/units.cpp io/deck_schema.cpp io/deck.cpp io/config_builder.cpp io/atomic_file.cpp
+  io/results_writer.cpp io/vtu_writer.cpp
+  app/run_command.cpp)
+target_include_directories(fragsph_lib PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(fragsph_lib PUBLIC Eigen3::Eigen fmt::fmt nlohmann_json::nlohmann_json OpenMP::OpenMP_CXX
+  tomlplusplus::tomlplusplus)
+target_compile_definitions(fragsph_lib PUBLIC FRAGSPH_VERSION="${PROJECT_VERSION}")
+
+add_executable(fragsph app/main.cpp)
+target_link_libraries(fragsph PRIVATE fragsph_lib CLI11::CLI11)
+set_target_properties(fragsph PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})

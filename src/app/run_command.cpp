@@ -1,0 +1,104 @@
+/** @file
+ *  @brief `fragsph run`. */
+#include "app/run_command.hpp"
+
+#include <fmt/format.h>
+#include <omp.h>
+#include <cstdio>
+#include <filesystem>
+
+#include "io/atomic_file.hpp"
+#include "io/config_builder.hpp"
+#include "io/deck.hpp"
+#include "io/deck_schema.hpp"
+#include "io/results_writer.hpp"
+#include "io/vtu_writer.hpp"
+#include "solver/health.hpp"
+#include "solver/initial_state.hpp"
+#include "solver/run_loop.hpp"
+
+namespace fragsph {
+
+namespace {
+class CliObserver : public RunObserver {
+public:
+    CliObserver(bool progress, const std::string& dir) : progress_(progress), vtu_(dir) {}
+    void on_snapshot(const Propagator& p, const std::vector<std::uint32_t>& labels) override {
+        vtu_.write(p, labels);
+    }
+    void on_progress(const Propagator& p, std::size_t nfrag, double eta) override {
+        if (!progress_) return;
+        fmt::print(stderr, "step {:7d}  t = {:9.3f} us  dt = {:7.3f} ns  fragments {:5d}  ETA {}\n",
+                   p.steps(), p.time() * 1e6, p.dt() * 1e9, nfrag,
+                   eta >= 0 ? fmt::format("{:.0f} s", eta) : "?");
+    }
+
+private:
+    bool progress_;
+    VtuSeries vtu_;
+};
+
+void print_census(const RunResult& r, const RunConfig& cfg, const std::string& dir) {
+    const double ps = static_cast<double>(r.n_particles) * static_cast<double>(r.steps);
+    fmt::print("fragsph run: N = {} particles, a = {:.4g} mm, V = {:.4g} km/s\n", r.n_particles,
+               cfg.body.lattice * 1e3, cfg.velocity * 1e-3);
+    fmt::print("  stopped at t = {:.3f} us after {} steps ({}), wall {:.2f} s, {:.3g} particle-steps/s\n",
+               r.t_end * 1e6, r.steps, r.stop_reason, r.wall_seconds,
+               r.wall_seconds > 0 ? ps / r.wall_seconds : 0.0);
+    fmt::print("  energy: initial {:.6g} J, final {:.6g} J ({:+.3f} %)\n", r.energy_initial, r.energy_final,
+               100.0 * (r.energy_final - r.energy_initial) / r.energy_initial);
+    fmt::print("fragment census (link {:.3g} a):\n", cfg.link);
+    fmt::print("  fragments            {}\n", r.census.n_fragments);
+    fmt::print("  largest fraction     {:.6f}\n", r.census.largest_fraction);
+    fmt::print("  M2/M1 / m_tot        {:.6g}   (largest excluded)\n", r.census.m2_over_m1);
+    fmt::print("  failed particles     {:.4f}\n", r.failed_fraction);
+    fmt::print("  {:>4} {:>10} {:>12} {:>10}\n", "id", "particles", "mass/m_tot", "vx [m/s]");
+    const std::size_t show = std::min<std::size_t>(r.catalog.fragments.size(), 10);
+    for (std::size_t k = 0; k < show; ++k) {
+        const auto& f = r.catalog.fragments[k];
+        fmt::print("  {:>4} {:>10} {:>12.6f} {:>10.2f}\n", k, f.particles, f.mass / r.total_mass,
+                   f.velocity.x());
+    }
+    if (r.catalog.fragments.size() > show)
+        fmt::print("  ... {} more in {}/fragments.csv\n", r.catalog.fragments.size() - show, dir);
+}
+}  // namespace
+
+int run_command(const RunOptions& opt) {
+    try {
+        Deck deck = opt.deck_path.empty() ? Deck::from_text(default_deck_text(), "<default deck>")
+                                          : Deck::from_file(opt.deck_path);
+        for (const auto& s : opt.sets) deck.set(s);
+        if (!opt.out_dir.empty()) deck.set("output.dir=" + opt.out_dir);
+        if (opt.threads >= 0) deck.set(fmt::format("run.threads={}", opt.threads));
+        if (opt.quiet) deck.set("output.progress=false");
+        deck.resolve();
+        RunConfig cfg = build_run_config(deck);
+        Particles initial = make_initial_state(cfg);
+        check_planes_against_body(deck, cfg, initial);
+        if (cfg.threads > 0) omp_set_num_threads(cfg.threads);
+
+        const std::string dir = cfg.out_dir;
+        std::filesystem::create_directories(dir);
+        write_atomic(dir + "/resolved.toml", deck.resolved_text());
+        if (cfg.progress)
+            fmt::print(stderr, "fragsph: {} particles, {} threads, output in {}\n", initial.n_real,
+                       cfg.threads > 0 ? cfg.threads : omp_get_max_threads(), dir);
+        CliObserver obs(cfg.progress, dir);
+        const RunResult res = run_impact(cfg, std::move(initial), obs);
+        write_results(dir, res, cfg);
+        print_census(res, cfg, dir);
+        return 0;
+    } catch (const DeckError& e) {
+        fmt::print(stderr, "fragsph: error: {}\n", e.what());
+        return 2;
+    } catch (const NonFiniteError& e) {
+        fmt::print(stderr, "fragsph: error: {}\n", e.what());
+        return 3;
+    } catch (const std::exception& e) {
+        fmt::print(stderr, "fragsph: error: {}\n", e.what());
+        return 1;
+    }
+}
+
+}  // namespace fragsph

@@ -1,0 +1,73 @@
+/** @file
+ *  @brief Sorted cell list implementation. */
+#include "core/cell_grid.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <numeric>
+
+namespace fragsph {
+
+namespace {
+constexpr std::int64_t kOffset = std::int64_t{1} << 20;  // 21 bits per axis, cells in [-2^20, 2^20)
+
+std::int64_t cell_coord(double x, double inv_cell) {
+    const double c = std::floor(x * inv_cell);
+    return std::clamp<std::int64_t>(static_cast<std::int64_t>(std::clamp(c, -1.0e7, 1.0e7)), -kOffset + 2,
+                                    kOffset - 2);
+}
+}  // namespace
+
+std::uint64_t CellGrid::key(std::int64_t ix, std::int64_t iy, std::int64_t iz) {
+    // x is the fastest-varying part so cells (ix-1..ix+1, iy, iz) are adjacent in key order.
+    return (static_cast<std::uint64_t>(iz + kOffset) << 42) |
+           (static_cast<std::uint64_t>(iy + kOffset) << 21) | static_cast<std::uint64_t>(ix + kOffset);
+}
+
+void CellGrid::build(std::span<const double> x, std::span<const double> y, std::span<const double> z,
+                     double cell) {
+    cell_ = cell;
+    const double inv = 1.0 / cell;
+    const std::size_t n = x.size();
+    keys_.resize(n);
+    for (std::size_t i = 0; i < n; ++i)
+        keys_[i] = key(cell_coord(x[i], inv), cell_coord(y[i], inv), cell_coord(z[i], inv));
+
+    order_.resize(n);
+    std::iota(order_.begin(), order_.end(), 0u);
+    std::sort(order_.begin(), order_.end(), [&](std::uint32_t a, std::uint32_t b) {
+        return keys_[a] != keys_[b] ? keys_[a] < keys_[b] : a < b;
+    });
+    sorted_keys_.resize(n);
+    for (std::size_t s = 0; s < n; ++s) sorted_keys_[s] = keys_[order_[s]];
+
+    cell_start_.clear();
+    cell_of_.resize(n);
+    for (std::size_t s = 0; s < n; ++s) {
+        if (s == 0 || sorted_keys_[s] != sorted_keys_[s - 1])
+            cell_start_.push_back(static_cast<std::uint32_t>(s));
+        cell_of_[order_[s]] = static_cast<std::uint32_t>(cell_start_.size() - 1);
+    }
+    cell_start_.push_back(static_cast<std::uint32_t>(n));
+
+    const std::size_t nc = cell_start_.size() - 1;
+    ranges_.resize(9 * nc);
+    constexpr std::uint64_t mask = (std::uint64_t{1} << 21) - 1;
+    for (std::size_t c = 0; c < nc; ++c) {
+        const std::uint64_t k0 = sorted_keys_[cell_start_[c]];
+        const std::int64_t ix = static_cast<std::int64_t>(k0 & mask) - kOffset;
+        const std::int64_t iy = static_cast<std::int64_t>((k0 >> 21) & mask) - kOffset;
+        const std::int64_t iz = static_cast<std::int64_t>(k0 >> 42) - kOffset;
+        int k = 0;
+        for (int dz = -1; dz <= 1; ++dz)
+            for (int dy = -1; dy <= 1; ++dy, ++k) {
+                const auto lo =
+                    std::lower_bound(sorted_keys_.begin(), sorted_keys_.end(), key(ix - 1, iy + dy, iz + dz));
+                const auto hi = std::upper_bound(lo, sorted_keys_.end(), key(ix + 1, iy + dy, iz + dz));
+                ranges_[9 * c + k] = {static_cast<std::uint32_t>(lo - sorted_keys_.begin()),
+                                      static_cast<std::uint32_t>(hi - sorted_keys_.begin())};
+            }
+    }
+}
+
+}  // namespace fragsph

@@ -1,0 +1,44 @@
+/** @file
+ *  @brief Sorted cell list: particles binned into cubic cells of a given size and sorted by cell key,
+ *  so that the cells of one (y, z) column are contiguous. Unbounded domains cost nothing extra
+ *  (no dense grid), which matters once fragments fly far apart. */
+#pragma once
+
+#include <cstdint>
+#include <span>
+#include <vector>
+
+namespace fragsph {
+
+class CellGrid {
+public:
+    /// Bins the points (x, y, z) [m] into cells of edge `cell` [m]. Deterministic and serial-free of
+    /// thread effects: the order within a cell is the particle index order.
+    void build(std::span<const double> x, std::span<const double> y, std::span<const double> z, double cell);
+
+    /// Calls f(j) for every point j in the 27 cells around point i's cell, in a fixed order.
+    template <class F>
+    void for_each_candidate(std::uint32_t i, F&& f) const {
+        const std::uint32_t c = cell_of_[i];
+        for (int k = 0; k < 9; ++k) {
+            const auto [lo, hi] = ranges_[9 * c + k];
+            for (std::uint32_t s = lo; s < hi; ++s) f(order_[s]);
+        }
+    }
+
+    std::size_t n_cells() const { return cell_start_.size() - 1; }
+    double cell_size() const { return cell_; }
+
+private:
+    static std::uint64_t key(std::int64_t ix, std::int64_t iy, std::int64_t iz);
+
+    double cell_ = 1.0;
+    std::vector<std::uint64_t> keys_;         // key of point i
+    std::vector<std::uint32_t> order_;        // points sorted by (key, index)
+    std::vector<std::uint64_t> sorted_keys_;  // keys_[order_[s]]
+    std::vector<std::uint32_t> cell_start_;   // start in order_ of each distinct cell, plus end
+    std::vector<std::uint32_t> cell_of_;      // distinct-cell index of point i
+    std::vector<std::pair<std::uint32_t, std::uint32_t>> ranges_;  // 9 column ranges per cell
+};
+
+}  // namespace fragsph

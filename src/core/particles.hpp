@@ -1,0 +1,94 @@
+/** @file
+ *  @brief Particle storage as structure-of-arrays: real particles first, mirror ghosts after them. */
+#pragma once
+
+#include <cstddef>
+#include <cstdint>
+#include <vector>
+
+#include "core/tensor.hpp"
+
+namespace fragsph {
+
+/// Three components of a vector field, one contiguous array each.
+struct VecField {
+    std::vector<double> x, y, z;
+    void resize(std::size_t n) { x.resize(n), y.resize(n), z.resize(n); }
+    Vec3 get(std::size_t i) const { return {x[i], y[i], z[i]}; }
+    void set(std::size_t i, const Vec3& v) { x[i] = v.x(), y[i] = v.y(), z[i] = v.z(); }
+};
+
+/// Six components of a symmetric tensor field (xx, yy, zz, xy, xz, yz), one array each.
+struct SymField {
+    std::array<std::vector<double>, 6> c;
+    void resize(std::size_t n) {
+        for (auto& v : c) v.resize(n);
+    }
+    Sym6 get(std::size_t i) const { return {c[0][i], c[1][i], c[2][i], c[3][i], c[4][i], c[5][i]}; }
+    void set(std::size_t i, const Sym6& s) {
+        for (int k = 0; k < 6; ++k) c[k][i] = s[k];
+    }
+};
+
+/// Nine components of a general 3x3 tensor field, row-major, one array each.
+struct MatField {
+    std::array<std::vector<double>, 9> c;
+    void resize(std::size_t n) {
+        for (auto& v : c) v.resize(n);
+    }
+    Mat3 get(std::size_t i) const {
+        Mat3 m;
+        for (int k = 0; k < 9; ++k) m(k / 3, k % 3) = c[k][i];
+        return m;
+    }
+    void set(std::size_t i, const Mat3& m) {
+        for (int k = 0; k < 9; ++k) c[k][i] = m(k / 3, k % 3);
+    }
+};
+
+/// The particle state. Indices [0, n_real) are the body; [n_real, size()) are mirror ghosts rebuilt
+/// every step from their sources (see physics/ghosts.hpp). All quantities SI.
+struct Particles {
+    std::size_t n_real = 0;
+
+    // --- state (integrated) ---
+    VecField r;                   ///< position [m]
+    VecField v;                   ///< velocity [m/s]
+    std::vector<double> mass;     ///< mass [kg], constant
+    std::vector<double> rho;      ///< density [kg/m^3]
+    std::vector<double> e;        ///< specific internal energy [J/kg], zero at the reference state
+    SymField S;                   ///< deviatoric stress [Pa]
+    std::vector<double> eps_p;    ///< equivalent plastic strain [-]
+    std::vector<uint8_t> failed;  ///< 1 once the particle has fractured (permanent)
+
+    // --- derived each evaluation ---
+    std::vector<double> p;         ///< pressure [Pa] (failed particles: >= 0)
+    std::vector<double> cs;        ///< longitudinal sound speed [m/s]
+    std::vector<double> eps_rate;  ///< equivalent plastic strain rate of the last return [1/s]
+    MatField corr;                 ///< kernel-gradient correction matrix C_i (identity if uncorrected)
+    MatField L;                    ///< velocity gradient dv_a/dx_b [1/s]
+    MatField T;                    ///< sigma C_i, the stress as the force pass contracts it [Pa]
+
+    // --- rates ---
+    VecField acc;              ///< dv/dt [m/s^2]
+    std::vector<double> drho;  ///< drho/dt [kg/m^3/s]
+    std::vector<double> de;    ///< de/dt [W/kg]
+    SymField dS;               ///< dS/dt (Jaumann, elastic trial) [Pa/s]
+
+    // --- ghosts ---
+    std::vector<uint32_t> ghost_src;  ///< for ghost g: index of its real source (size() - n_real entries)
+    std::vector<uint8_t> ghost_flip;  ///< for ghost g: bit k set = mirrored across axis k
+
+    std::size_t size() const { return mass.size(); }
+    std::size_t n_ghost() const { return size() - n_real; }
+
+    /// Resizes every per-particle array to n (reals + ghosts); capacity is kept, so no allocation once warm.
+    void resize(std::size_t n) {
+        r.resize(n), v.resize(n), mass.resize(n), rho.resize(n), e.resize(n), S.resize(n), eps_p.resize(n);
+        failed.resize(n), p.resize(n), cs.resize(n), eps_rate.resize(n), corr.resize(n), L.resize(n),
+            T.resize(n);
+        acc.resize(n), drho.resize(n), de.resize(n), dS.resize(n);
+    }
+};
+
+}  // namespace fragsph

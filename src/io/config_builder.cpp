@@ -1,0 +1,181 @@
+/** @file
+ *  @brief Deck -> RunConfig. */
+#include "io/config_builder.hpp"
+
+#include <fmt/format.h>
+#include <cmath>
+#include <numbers>
+#include <random>
+
+#include "io/units.hpp"
+
+namespace fragsph {
+
+SymmetryPlane parse_plane(const std::string& text) {
+    const auto eq = text.find('=');
+    if (eq == std::string::npos)
+        throw UnitError(fmt::format("plane '{}' is not '<axis> = <position>'", text));
+    std::string axis = text.substr(0, eq);
+    std::erase(axis, ' ');
+    SymmetryPlane pl;
+    if (axis == "x")
+        pl.axis = 0;
+    else if (axis == "y")
+        pl.axis = 1;
+    else if (axis == "z")
+        pl.axis = 2;
+    else
+        throw UnitError(fmt::format("plane '{}': axis must be x, y or z", text));
+    pl.position = parse_quantity(text.substr(eq + 1), Dim::Length);
+    return pl;
+}
+
+namespace {
+Material build_material(Deck& d) {
+    Material m;
+    const double rho0 = d.number("material.rho0"), c0 = d.number("material.c0");
+    m.rho0 = rho0;
+    m.eos_kind = d.text("material.eos") == "linear" ? EosKind::Linear : EosKind::MieGruneisen;
+    m.mg = MieGruneisen{rho0, c0, d.number("material.s"), d.number("material.gamma0")};
+    m.linear = LinearEos{rho0, c0};
+    if (d.is_set("material.poisson")) {
+        const double nu = d.number("material.poisson"), K = rho0 * c0 * c0;
+        d.put("material.G", 3.0 * K * (1.0 - 2.0 * nu) / (2.0 * (1.0 + nu)));
+    }
+    m.G = d.number("material.G");
+    const std::string& s = d.text("material.strength");
+    m.yield.kind = s == "none"              ? StrengthKind::None
+                   : s == "elastic-plastic" ? StrengthKind::ElasticPlastic
+                                            : StrengthKind::JohnsonCook;
+    m.yield.A = d.number("material.A");
+    m.yield.B = d.number("material.B");
+    m.yield.n = d.number("material.n");
+    m.yield.C = d.number("material.C");
+    m.yield.m = d.number("material.m");
+    m.yield.Tm = d.number("material.Tm");
+    m.yield.T0 = d.number("material.T0");
+    m.yield.eps0 = d.number("material.eps0");
+    m.T0 = m.yield.T0;
+    m.Cv = d.number("material.Cv");
+    m.sigma_p = d.number("material.sigma_p");
+    m.fracture = d.text("fracture.model") != "none";
+    if (m.yield.Tm <= m.T0)
+        d.fail("material.Tm",
+               fmt::format("melting temperature {} K must exceed T0 = {} K", m.yield.Tm, m.T0));
+    if (m.has_strength() && !(m.G > 0.0))
+        d.fail("material.G", "the shear modulus must be > 0 Pa when material.strength is not \"none\"");
+    if (m.has_strength()) {
+        // Poisson ratio implied by K = rho0 c0^2 and G must be physical.
+        const double K = rho0 * c0 * c0, nu = (3.0 * K - 2.0 * m.G) / (2.0 * (3.0 * K + m.G));
+        if (!(nu > -1.0 && nu < 0.5))
+            d.fail(
+                "material.G",
+                fmt::format("implies Poisson ratio {:.4f} with K = rho0 c0^2; allowed: -1 < nu < 0.5", nu));
+    }
+    return m;
+}
+
+double auto_or(Deck& d, const std::string& key, double fallback) {
+    if (d.is_word(key, "auto")) {
+        d.put(key, fallback);
+        return fallback;
+    }
+    return d.number(key);
+}
+}  // namespace
+
+RunConfig build_run_config(Deck& d) {
+    RunConfig cfg;
+    PropagatorConfig& pc = cfg.prop;
+    pc.material = build_material(d);
+
+    BodySpec& b = cfg.body;
+    const std::string& shape = d.text("body.shape");
+    b.shape = shape == "slab" ? Shape::Slab : shape == "cylinder" ? Shape::Cylinder : Shape::Sphere;
+    b.diameter = d.number("body.diameter");
+    b.lattice = d.number("body.lattice");
+    b.length = d.number("body.length");
+    b.width = d.number("body.width");
+    b.height = d.number("body.height");
+    b.radius = d.number("body.radius");
+    b.rotation_axis = d.text("body.rotation_axis")[0] - 'x';
+    cfg.seed = static_cast<std::uint64_t>(d.integer("run.seed"));
+    if (d.is_word("body.rotation", "random")) {
+        std::mt19937_64 rng(cfg.seed);
+        const double u = static_cast<double>(rng() >> 11) * 0x1.0p-53;  // exact, library-independent
+        d.put("body.rotation", u * 0.5 * std::numbers::pi);
+    }
+    b.rotation = d.number("body.rotation");
+    const double a = b.lattice;
+    auto need = [&](const char* key, double size) {
+        if (size < a)
+            d.fail(key, fmt::format("{} m is smaller than the lattice period body.lattice = {} m", size, a));
+    };
+    if (b.shape == Shape::Sphere) need("body.diameter", b.diameter);
+    if (b.shape != Shape::Sphere) need("body.length", b.length);
+    if (b.shape == Shape::Slab) need("body.width", b.width), need("body.height", b.height);
+    if (b.shape == Shape::Cylinder) need("body.radius", b.radius);
+
+    for (const auto& text : d.list("boundary.planes")) {
+        try {
+            pc.planes.push_back(parse_plane(text));
+        } catch (const UnitError& e) {
+            d.fail("boundary.planes", e.what());
+        }
+    }
+
+    cfg.velocity = d.number("impact.velocity");
+    SphParams& sp = pc.sph;
+    sp.kernel.kind = d.text("sph.kernel") == "wendland-c2" ? KernelKind::WendlandC2 : KernelKind::CubicSpline;
+    sp.kernel.h = d.number("sph.h_factor") * a;
+    sp.corrected = d.boolean("sph.gradient_correction");
+    sp.av_alpha = d.number("sph.av_alpha");
+    sp.av_beta = d.number("sph.av_beta");
+    sp.av_eta = d.number("sph.av_eta");
+    pc.cfl = d.number("sph.cfl");
+    cfg.link = d.number("fragments.link");
+
+    // Time scales of the run: the body's transit time along x at the bulk sound speed.
+    const double tau = b.extent_x() / d.number("material.c0");
+    StopSpec& st = cfg.stop;
+    st.automatic = d.is_word("run.t_end", "auto");
+    if (!st.automatic) st.t_end = d.number("run.t_end");
+    st.t_min = auto_or(d, "run.t_min", 10.0 * tau);
+    st.t_window = auto_or(d, "run.t_window", 5.0 * tau);
+    st.census_every = auto_or(d, "run.census_every", 0.25 * tau);
+    st.t_max = auto_or(d, "run.t_max", 10.0 * st.t_min);
+    st.max_steps = d.integer("run.max_steps");
+    if (st.automatic && st.t_max < st.t_min)
+        d.fail("run.t_max", fmt::format("{} s is before run.t_min = {} s", st.t_max, st.t_min));
+    cfg.threads = static_cast<int>(d.integer("run.threads"));
+    cfg.out_dir = d.text("output.dir");
+    cfg.vtu_every = d.number("output.vtu_every");
+    cfg.progress = d.boolean("output.progress");
+    return cfg;
+}
+
+void check_planes_against_body(const Deck& d, const RunConfig& cfg, const Particles& P) {
+    const double support = cfg.prop.sph.kernel.support();
+    const auto& planes = cfg.prop.planes;
+    for (std::size_t q = 0; q < planes.size(); ++q) {
+        const auto& pl = planes[q];
+        const std::vector<double>& x = pl.axis == 0 ? P.r.x : pl.axis == 1 ? P.r.y : P.r.z;
+        bool below = false, above = false;
+        for (std::size_t i = 0; i < P.n_real; ++i) (x[i] < pl.position ? below : above) = true;
+        if (below && above)
+            d.fail("boundary.planes",
+                   fmt::format("plane '{} = {} m' cuts through the body; a plane must bound it",
+                               "xyz"[pl.axis], pl.position));
+        for (std::size_t r = q + 1; r < planes.size(); ++r) {
+            if (planes[r].axis != pl.axis) continue;
+            for (std::size_t i = 0; i < P.n_real; ++i)
+                if (std::abs(x[i] - pl.position) < support && std::abs(x[i] - planes[r].position) < support)
+                    d.fail("boundary.planes",
+                           fmt::format("the body is thinner than twice the kernel support ({} m) "
+                                       "between the two {} planes",
+                                       2 * support, "xyz"[pl.axis]));
+        }
+    }
+}
+
+}  // namespace fragsph

@@ -1,0 +1,252 @@
+/** @file
+ *  @brief The key table, material presets and the generated default deck. */
+#include "io/deck_schema.hpp"
+
+#include <fmt/format.h>
+#include <map>
+#include <vector>
+
+namespace fragsph {
+
+namespace {
+constexpr double inf = std::numeric_limits<double>::infinity();
+using K = KeyKind;
+
+const std::vector<KeySpec> kSchema = {
+    // [material]
+    {"material", "preset", K::Choice, Dim::None, "\"al-myagkov\"", -inf, inf, false, false,
+     "al-myagkov|steel-42crmo4", "material data set; any constant below overrides it (DESIGN 5)"},
+    {"material", "eos", K::Choice, Dim::None, "", -inf, inf, false, false, "mie-gruneisen|linear",
+     "equation of state"},
+    {"material", "strength", K::Choice, Dim::None, "", -inf, inf, false, false,
+     "johnson-cook|elastic-plastic|none", "deviatoric response (elastic-plastic: Y = A)"},
+    {"material", "rho0", K::Quantity, Dim::Density, "", 0, 1e5, true, false, "", "reference density"},
+    {"material", "c0", K::Quantity, Dim::Velocity, "", 0, 1e5, true, false, "",
+     "bulk sound speed (Hugoniot intercept)"},
+    {"material", "s", K::Quantity, Dim::None, "", 0, 10, false, false, "", "Hugoniot slope, Us = c0 + s up"},
+    {"material", "gamma0", K::Quantity, Dim::None, "", 0, 10, false, false, "", "Grueneisen coefficient"},
+    {"material", "G", K::Quantity, Dim::Stress, "", 0, 1e13, false, false, "", "shear modulus"},
+    {"material", "poisson", K::Quantity, Dim::None, "", -1, 0.5, true, true, "",
+     "Poisson ratio: optional instead of G, G = 3K(1-2nu)/(2(1+nu)) with K = rho0 c0^2"},
+    {"material", "A", K::Quantity, Dim::Stress, "", 0, 1e12, false, false, "",
+     "Johnson-Cook yield stress Y0"},
+    {"material", "B", K::Quantity, Dim::Stress, "", 0, 1e12, false, false, "",
+     "Johnson-Cook hardening modulus"},
+    {"material", "n", K::Quantity, Dim::None, "", 0, 2, false, false, "", "Johnson-Cook hardening exponent"},
+    {"material", "C", K::Quantity, Dim::None, "", 0, 1, false, false, "",
+     "Johnson-Cook strain-rate coefficient"},
+    {"material", "m", K::Quantity, Dim::None, "", 0, 10, true, false, "",
+     "Johnson-Cook thermal-softening exponent"},
+    {"material", "Tm", K::Quantity, Dim::Temperature, "", 0, 1e5, true, false, "", "melting temperature"},
+    {"material", "T0", K::Quantity, Dim::Temperature, "", 0, 1e5, true, false, "",
+     "initial (room) temperature"},
+    {"material", "Cv", K::Quantity, Dim::SpecificHeat, "", 0, 1e6, true, false, "",
+     "specific heat, T = T0 + e/Cv"},
+    {"material", "eps0", K::Quantity, Dim::Rate, "", 0, 1e15, true, false, "",
+     "Johnson-Cook reference strain rate (1/s: high-rate regime, 1e6/s: low-rate regime)"},
+    {"material", "sigma_p", K::Quantity, Dim::Stress, "", 0, 1e12, true, false, "",
+     "spall strength (maximum principal stress); may also be set as fracture.sigma_p"},
+    // [body]
+    {"body", "shape", K::Choice, Dim::None, "\"sphere\"", -inf, inf, false, false, "sphere|slab|cylinder",
+     "sphere (diameter), slab (length x width x height), cylinder along x (radius, length)"},
+    {"body", "diameter", K::Quantity, Dim::Length, "\"3 mm\"", 0, 10, true, false, "", "sphere diameter D"},
+    {"body", "lattice", K::Quantity, Dim::Length, "\"0.198 mm\"", 0, 1, true, false, "",
+     "simple cubic lattice period a"},
+    {"body", "rotation", K::Quantity, Dim::Angle, "\"0 deg\"", -1e3, 1e3, false, false, "random",
+     "lattice rotation about rotation_axis; \"random\": drawn from run.seed in [0, 90) deg"},
+    {"body", "rotation_axis", K::Choice, Dim::None, "\"x\"", -inf, inf, false, false, "x|y|z",
+     "axis of the lattice rotation (x is the impact axis)"},
+    {"body", "length", K::Quantity, Dim::Length, "\"10 mm\"", 0, 10, true, false, "",
+     "slab/cylinder extent along the impact axis x"},
+    {"body", "width", K::Quantity, Dim::Length, "\"1.188 mm\"", 0, 10, true, false, "",
+     "slab extent along y"},
+    {"body", "height", K::Quantity, Dim::Length, "\"1.188 mm\"", 0, 10, true, false, "",
+     "slab extent along z"},
+    {"body", "radius", K::Quantity, Dim::Length, "\"3.2 mm\"", 0, 10, true, false, "", "cylinder radius"},
+    // [boundary]
+    {"boundary", "planes", K::TextList, Dim::Length, "[\"x = 0\"]", -inf, inf, false, false, "",
+     "mirror symmetry planes \"<axis> = <position>\"; x = 0 is the impact plane"},
+    // [impact]
+    {"impact", "velocity", K::Quantity, Dim::Velocity, "\"0.6 km/s\"", 0, 2e4, false, false, "",
+     "impact speed V toward the plane x = 0 (the body moves along -x)"},
+    // [sph]
+    {"sph", "kernel", K::Choice, Dim::None, "\"cubic-spline\"", -inf, inf, false, false,
+     "cubic-spline|wendland-c2", "smoothing kernel (support 2h)"},
+    {"sph", "h_factor", K::Quantity, Dim::None, "1.2", 0.8, 3.0, false, false, "", "smoothing length h / a"},
+    {"sph", "cfl", K::Quantity, Dim::None, "0.3", 0, 1, true, false, "", "Courant number"},
+    {"sph", "av_alpha", K::Quantity, Dim::None, "1.0", 0, 10, false, false, "", "artificial viscosity alpha"},
+    {"sph", "av_beta", K::Quantity, Dim::None, "2.0", 0, 20, false, false, "", "artificial viscosity beta"},
+    {"sph", "av_eta", K::Quantity, Dim::None, "0.1", 0, 1, true, false, "",
+     "viscosity singularity guard eta/h"},
+    {"sph", "gradient_correction", K::Boolean, Dim::None, "true", -inf, inf, false, false, "",
+     "corrected kernel gradients (exact linear fields, exact angular momentum)"},
+    // [fracture]
+    {"fracture", "model", K::Choice, Dim::None, "\"max-principal-stress\"", -inf, inf, false, false,
+     "max-principal-stress|none", "spall model"},
+    {"fracture", "sigma_p", K::Quantity, Dim::Stress, "", 0, 1e12, true, false, "",
+     "spall strength (default: material value)"},
+    // [fragments]
+    {"fragments", "link", K::Quantity, Dim::None, "1.5", 0.5, 10, false, false, "",
+     "friends-of-friends link length in lattice periods"},
+    // [run]
+    {"run", "t_end", K::Quantity, Dim::Time, "\"auto\"", 0, 1, true, false, "auto",
+     "end time; \"auto\": when the census is unchanged over t_window after t_min"},
+    {"run", "t_min", K::Quantity, Dim::Time, "\"auto\"", 0, 1, true, false, "auto",
+     "earliest automatic stop; \"auto\" = 10 L/c0 (L: body size along x)"},
+    {"run", "t_window", K::Quantity, Dim::Time, "\"auto\"", 0, 1, true, false, "auto",
+     "census must be unchanged this long; \"auto\" = 5 L/c0"},
+    {"run", "census_every", K::Quantity, Dim::Time, "\"auto\"", 0, 1, true, false, "auto",
+     "census interval; \"auto\" = L/(4 c0)"},
+    {"run", "t_max", K::Quantity, Dim::Time, "\"auto\"", 0, 1, true, false, "auto",
+     "hard stop for t_end = auto; \"auto\" = 10 t_min"},
+    {"run", "threads", K::Integer, Dim::None, "0", 0, 4096, false, false, "",
+     "OpenMP threads (0: all cores)"},
+    {"run", "seed", K::Integer, Dim::None, "1", 0, 9.0e15, false, false, "",
+     "seed of random choices (rotation)"},
+    {"run", "max_steps", K::Integer, Dim::None, "0", 0, 9.0e15, false, false, "", "step limit (0: none)"},
+    // [output]
+    {"output", "dir", K::Text, Dim::None, "\"out/run\"", -inf, inf, false, false, "", "output directory"},
+    {"output", "vtu_every", K::Quantity, Dim::Time, "0", 0, 1, false, false, "",
+     "ParaView snapshot interval (0: none)"},
+    {"output", "progress", K::Boolean, Dim::None, "true", -inf, inf, false, false, "",
+     "progress lines on stderr"},
+};
+
+using Preset = std::map<std::string_view, std::string_view>;
+const std::map<std::string_view, Preset>& presets() {
+    static const std::map<std::string_view, Preset> p = {
+        // The paper's aluminum (Table 1) with the inferred c0 and Johnson-Cook constants of DESIGN 5.
+        {"al-myagkov",
+         {{"eos", "\"mie-gruneisen\""},
+          {"strength", "\"johnson-cook\""},
+          {"rho0", "\"2710 kg/m^3\""},
+          {"c0", "\"5.328 km/s\""},
+          {"s", "1.34"},
+          {"gamma0", "2.0"},
+          {"G", "\"27.3 GPa\""},
+          {"A", "\"337 MPa\""},
+          {"B", "\"343 MPa\""},
+          {"n", "0.41"},
+          {"C", "0.01"},
+          {"m", "1.0"},
+          {"Tm", "\"875 K\""},
+          {"T0", "\"293 K\""},
+          {"Cv", "\"875 J/(kg K)\""},
+          {"eps0", "\"1 1/s\""},
+          {"sigma_p", "\"1.15 GPa\""}}},
+        // 42CrMo4 steel of the Taylor-bar benchmark (E = 206.9 GPa, nu = 0.3: K = 172.4 GPa, G = 79.58 GPa,
+        // c0 = sqrt(K/rho)); Cp = 460 J/(kg K) over a Taylor-Quinney 0.9 enters as Cv = 511 J/(kg K).
+        {"steel-42crmo4",
+         {{"eos", "\"linear\""},
+          {"strength", "\"johnson-cook\""},
+          {"rho0", "\"7830 kg/m^3\""},
+          {"c0", "\"4.6926 km/s\""},
+          {"s", "0"},
+          {"gamma0", "0"},
+          {"G", "\"79.577 GPa\""},
+          {"A", "\"806 MPa\""},
+          {"B", "\"614 MPa\""},
+          {"n", "0.168"},
+          {"C", "0.0089"},
+          {"m", "1.1"},
+          {"Tm", "\"1540 C\""},
+          {"T0", "\"20 C\""},
+          {"Cv", "\"511.1 J/(kg K)\""},
+          {"eps0", "\"1 1/s\""},
+          {"sigma_p", "\"100 GPa\""}}},
+    };
+    return p;
+}
+}  // namespace
+
+std::span<const KeySpec> deck_schema() {
+    return kSchema;
+}
+
+const KeySpec* find_key(std::string_view section, std::string_view key) {
+    for (const auto& k : kSchema)
+        if (k.section == section && k.key == key) return &k;
+    return nullptr;
+}
+
+bool known_section(std::string_view section) {
+    for (const auto& k : kSchema)
+        if (k.section == section) return true;
+    return false;
+}
+
+std::string_view preset_names() {
+    return "al-myagkov|steel-42crmo4";
+}
+
+std::string_view preset_value(std::string_view preset, std::string_view key) {
+    const auto it = presets().find(preset);
+    if (it == presets().end()) return {};
+    const auto kv = it->second.find(key);
+    return kv == it->second.end() ? std::string_view{} : kv->second;
+}
+
+std::string allowed_range(const KeySpec& k) {
+    auto words = [](std::string_view w) {
+        std::string s(w);
+        for (auto& c : s)
+            if (c == '|') c = ',';
+        std::string out;
+        for (char c : s) out += c == ',' ? std::string(", ") : std::string(1, c);
+        return out;
+    };
+    switch (k.kind) {
+        case KeyKind::Choice:
+            return "one of " + words(k.words);
+        case KeyKind::Boolean:
+            return "true or false";
+        case KeyKind::Text:
+            return "a string";
+        case KeyKind::TextList:
+            return "a list of strings";
+        default:
+            break;
+    }
+    const std::string unit(si_unit(k.dim));
+    std::string r;
+    const bool has_lo = k.lo > -inf, has_hi = k.hi < inf;
+    if (has_lo && has_hi)
+        r = fmt::format("{} {} x {} {}", k.lo, k.lo_open ? "<" : "<=", k.hi_open ? "<" : "<=", k.hi);
+    else if (has_lo)
+        r = fmt::format("{} {}", k.lo_open ? ">" : ">=", k.lo);
+    else if (has_hi)
+        r = fmt::format("{} {}", k.hi_open ? "<" : "<=", k.hi);
+    if (!unit.empty()) r += " " + unit;
+    if (k.kind == KeyKind::Integer) r += " (integer)";
+    if (!k.words.empty()) r += ", or \"" + std::string(k.words) + "\"";
+    return r;
+}
+
+std::string default_deck_text() {
+    std::string out =
+        "# fragsph run deck. Quantities are SI numbers or strings with a unit (\"0.198 mm\", \"0.6 km/s\",\n"
+        "# \"1.15 GPa\", \"60 us\", \"90 deg\"). Commented keys take the value shown (the material "
+        "preset's).\n"
+        "# Override any key on the command line: fragsph run deck.toml --set impact.velocity=0.55 km/s\n";
+    std::string_view section;
+    for (const auto& k : kSchema) {
+        if (k.section != section) {
+            section = k.section;
+            out += fmt::format("\n[{}]\n", section);
+        }
+        std::string_view value = k.def;
+        bool commented = false;
+        if (value.empty()) {
+            value = k.section == "material" ? preset_value("al-myagkov", k.key) : std::string_view{};
+            commented = true;
+        }
+        const std::string unit = k.dim == Dim::None ? std::string() : fmt::format(" [{}]", si_unit(k.dim));
+        const std::string line = value.empty()
+                                     ? fmt::format("# {} =", k.key)
+                                     : fmt::format("{}{} = {}", commented ? "# " : "", k.key, value);
+        out += fmt::format("{:<36} # {}{}; {}\n", line, k.doc, unit, allowed_range(k));
+    }
+    return out;
+}
+
+}  // namespace fragsph

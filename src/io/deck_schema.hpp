@@ -1,0 +1,51 @@
+/** @file
+ *  @brief The deck schema: every key of a run deck with its kind, unit, default, allowed range and
+ *  meaning. One table drives parsing, validation, the `fragsph deck` text and the resolved deck. */
+#pragma once
+
+#include <limits>
+#include <span>
+#include <string>
+#include <string_view>
+
+#include "io/units.hpp"
+
+namespace fragsph {
+
+enum class KeyKind { Quantity, Integer, Boolean, Choice, Text, TextList };
+
+struct KeySpec {
+    std::string_view section, key;
+    KeyKind kind;
+    Dim dim = Dim::None;
+    std::string_view def;  ///< default as a TOML literal; empty = from the material preset / optional
+    double lo = -std::numeric_limits<double>::infinity();
+    double hi = std::numeric_limits<double>::infinity();
+    bool lo_open = false, hi_open = false;  ///< exclusive bounds
+    std::string_view words;  ///< Choice: "a|b|c"; Quantity: special words accepted instead ("auto")
+    std::string_view doc;
+    std::string full() const { return std::string(section) + "." + std::string(key); }
+};
+
+/// All keys, in deck order.
+std::span<const KeySpec> deck_schema();
+
+/// The spec of "section.key", or nullptr.
+const KeySpec* find_key(std::string_view section, std::string_view key);
+
+/// True if the section exists in the schema.
+bool known_section(std::string_view section);
+
+/// Human-readable allowed range of a key, e.g. "> 0 kg/m^3" or "one of sphere, slab, cylinder".
+std::string allowed_range(const KeySpec& k);
+
+/// The material preset's value of a material key as a TOML literal, or empty if the preset has none.
+std::string_view preset_value(std::string_view preset, std::string_view key);
+
+/// Names of the material presets ("al-myagkov|steel-42crmo4").
+std::string_view preset_names();
+
+/// The embedded default deck: every key with a comment and its unit (what `fragsph deck` prints).
+std::string default_deck_text();
+
+}  // namespace fragsph

@@ -1,0 +1,61 @@
+/** @file
+ *  @brief CSV and JSON result files. */
+#include "io/results_writer.hpp"
+
+#include <fmt/format.h>
+
+#include "io/atomic_file.hpp"
+
+namespace fragsph {
+
+std::string census_csv(const std::vector<CensusRow>& history) {
+    std::string out = "t,n_fragments,largest_fraction,m2_over_m1\n";
+    for (const auto& row : history)
+        out += fmt::format("{},{},{},{}\n", row.t, row.census.n_fragments, row.census.largest_fraction,
+                           row.census.m2_over_m1);
+    return out;
+}
+
+std::string fragments_csv(const FragmentCatalog& cat) {
+    std::string out = "id,mass,particles,x,y,z,vx,vy,vz\n";
+    for (std::size_t k = 0; k < cat.fragments.size(); ++k) {
+        const Fragment& f = cat.fragments[k];
+        out += fmt::format("{},{},{},{},{},{},{},{},{}\n", k, f.mass, f.particles, f.com.x(), f.com.y(),
+                           f.com.z(), f.velocity.x(), f.velocity.y(), f.velocity.z());
+    }
+    return out;
+}
+
+nlohmann::json summary_json(const RunResult& r, const RunConfig& cfg) {
+    nlohmann::json j;
+    j["N"] = r.n_particles;
+    j["m_tot"] = r.total_mass;
+    j["steps"] = r.steps;
+    j["t_end"] = r.t_end;
+    j["stop_reason"] = r.stop_reason;
+    j["wall_seconds"] = r.wall_seconds;
+    const double ps = static_cast<double>(r.n_particles) * static_cast<double>(r.steps);
+    j["particle_steps_per_second"] = r.wall_seconds > 0.0 ? ps / r.wall_seconds : 0.0;
+    j["n_fragments"] = r.census.n_fragments;
+    j["largest_fraction"] = r.census.largest_fraction;
+    j["m2_over_m1"] = r.census.m2_over_m1;
+    j["failed_fraction"] = r.failed_fraction;
+    j["energy_initial"] = r.energy_initial;
+    j["energy_final"] = r.energy_final;
+    j["mean_neighbors"] = r.mean_neighbors;
+    j["impact_velocity"] = cfg.velocity;
+    j["lattice"] = cfg.body.lattice;
+    nlohmann::json t;
+    for (std::size_t p = 0; p < static_cast<std::size_t>(Phase::Count); ++p)
+        t[std::string(kPhaseNames[p])] = r.timers.seconds(static_cast<Phase>(p));
+    j["phase_seconds"] = t;
+    return j;
+}
+
+void write_results(const std::string& dir, const RunResult& r, const RunConfig& cfg) {
+    write_atomic(dir + "/census.csv", census_csv(r.history));
+    write_atomic(dir + "/fragments.csv", fragments_csv(r.catalog));
+    write_atomic(dir + "/summary.json", summary_json(r, cfg).dump(2) + "\n");
+}
+
+}  // namespace fragsph

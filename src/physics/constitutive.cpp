@@ -1,0 +1,59 @@
+/** @file
+ *  @brief Constitutive update, templated on the EOS so the inner loop has no dispatch. */
+#include "physics/constitutive.hpp"
+
+#include <cmath>
+
+namespace fragsph {
+
+namespace {
+
+template <class Eos>
+void update(Particles& P, const Material& mat, const Eos& eos) {
+    const std::size_t n = P.n_real;
+    const double G = mat.shear_modulus();
+#pragma omp parallel for schedule(static)
+    for (std::size_t i = 0; i < n; ++i) {
+        const double rho = P.rho[i];
+        const bool failed = P.failed[i] != 0;
+        double p = eos.pressure(rho, P.e[i]);
+        if (failed) p = std::max(p, 0.0);
+        P.p[i] = p;
+        const bool shear = G > 0.0 && !failed;
+        P.cs[i] = std::sqrt(eos.bulk_c2(rho, P.e[i]) + (shear ? 4.0 * G / (3.0 * rho) : 0.0));
+
+        const Sym6 S = P.S.get(i);
+        const Mat3 sigma = to_mat(S) - p * Mat3::Identity();
+        P.T.set(i, sigma * P.corr.get(i));
+
+        const Mat3 L = P.L.get(i);
+        const Mat3 D = 0.5 * (L + L.transpose());
+        const Mat3 W = 0.5 * (L - L.transpose());
+        P.drho[i] = -rho * L.trace();
+        P.de[i] = (sigma.cwiseProduct(D)).sum() / rho;
+        if (shear) {
+            const Mat3 Sm = to_mat(S);
+            const Mat3 Dd = D - (D.trace() / 3.0) * Mat3::Identity();
+            P.dS.set(i, to_sym(2.0 * G * Dd + W * Sm + Sm * W.transpose()));
+        } else {
+            P.dS.set(i, Sym6{0, 0, 0, 0, 0, 0});
+        }
+    }
+}
+
+}  // namespace
+
+void constitutive_pass(Particles& P, const Material& mat) {
+    if (mat.eos_kind == EosKind::MieGruneisen)
+        update(P, mat, mat.mg);
+    else
+        update(P, mat, mat.linear);
+}
+
+double particle_pressure(const Material& mat, double rho, double e, bool failed) {
+    const double p =
+        mat.eos_kind == EosKind::MieGruneisen ? mat.mg.pressure(rho, e) : mat.linear.pressure(rho, e);
+    return failed ? std::max(p, 0.0) : p;
+}
+
+}  // namespace fragsph

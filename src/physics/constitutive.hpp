@@ -1,0 +1,19 @@
+/** @file
+ *  @brief Per-particle constitutive update between the two passes: pressure from the EOS, failure
+ *  limits, full stress, sound speed, and the rates drho/dt (continuity), dS/dt (Jaumann, Hooke) and the
+ *  stress power sigma : L / rho of de/dt. */
+#pragma once
+
+#include "core/particles.hpp"
+#include "physics/material.hpp"
+
+namespace fragsph {
+
+/// Fills p, cs, T = sigma C, drho, dS and de (stress power only) of the real particles from rho, e, S,
+/// failed, corr and L.
+void constitutive_pass(Particles& P, const Material& mat);
+
+/// Pressure [Pa] of a particle by the material's EOS, clamped at zero for a failed particle.
+double particle_pressure(const Material& mat, double rho, double e, bool failed);
+
+}  // namespace fragsph

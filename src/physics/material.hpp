@@ -1,0 +1,31 @@
+/** @file
+ *  @brief A material: EOS, shear modulus, yield model, spall strength and thermal constants, as plain values.
+ */
+#pragma once
+
+#include "physics/eos.hpp"
+#include "physics/strength.hpp"
+
+namespace fragsph {
+
+enum class EosKind { MieGruneisen, Linear };
+
+struct Material {
+    EosKind eos_kind = EosKind::MieGruneisen;
+    MieGruneisen mg{2710.0, 5328.0, 1.34, 2.0};
+    LinearEos linear{2710.0, 5328.0};
+    YieldModel yield;
+    double G = 27.3e9;        ///< shear modulus [Pa] (unused when strength is none)
+    bool fracture = true;     ///< maximum-principal-stress spall on/off
+    double sigma_p = 1.15e9;  ///< spall strength [Pa]
+    double Cv = 875.0;        ///< specific heat [J/(kg K)]
+    double T0 = 293.0;        ///< initial temperature [K]
+    double rho0 = 2710.0;     ///< reference density [kg/m^3]
+
+    /// Temperature [K] from specific internal energy e [J/kg] (e = 0 at T0).
+    double temperature(double e) const { return T0 + e / Cv; }
+    bool has_strength() const { return yield.kind != StrengthKind::None; }
+    double shear_modulus() const { return has_strength() ? G : 0.0; }
+};
+
+}  // namespace fragsph

@@ -1,0 +1,75 @@
+/** @file
+ *  @brief Mirror ghost construction and synchronisation. */
+#include "physics/symmetry_planes.hpp"
+
+#include <cmath>
+
+namespace fragsph {
+
+namespace {
+void copy_ghost_state(Particles& P, std::size_t g, std::size_t s, unsigned flip) {
+    P.mass[g] = P.mass[s];
+    P.rho[g] = P.rho[s];
+    P.e[g] = P.e[s];
+    P.v.x[g] = flip_sign(flip, 0) * P.v.x[s];
+    P.v.y[g] = flip_sign(flip, 1) * P.v.y[s];
+    P.v.z[g] = flip_sign(flip, 2) * P.v.z[s];
+}
+}  // namespace
+
+void build_ghosts(Particles& P, const std::vector<SymmetryPlane>& planes, double reach) {
+    const std::size_t n = P.n_real;
+    // Count first so that resize happens once (and not at all once the capacity is warm).
+    std::size_t count = 0;
+    std::vector<unsigned> near(planes.size());
+    auto near_planes = [&](std::size_t i) {
+        std::size_t k = 0;
+        for (std::size_t q = 0; q < planes.size(); ++q) {
+            const double x = planes[q].axis == 0 ? P.r.x[i] : (planes[q].axis == 1 ? P.r.y[i] : P.r.z[i]);
+            if (std::abs(x - planes[q].position) < reach) near[k++] = static_cast<unsigned>(q);
+        }
+        return k;
+    };
+    for (std::size_t i = 0; i < n; ++i) count += (std::size_t{1} << near_planes(i)) - 1;
+
+    P.resize(n + count);
+    P.ghost_src.resize(count);
+    P.ghost_flip.resize(count);
+    std::size_t g = n;
+    for (std::size_t i = 0; i < n; ++i) {
+        const std::size_t k = near_planes(i);
+        for (unsigned subset = 1; subset < (1u << k); ++subset) {
+            Vec3 r = P.r.get(i);
+            unsigned flip = 0;
+            for (std::size_t b = 0; b < k; ++b) {
+                if (!((subset >> b) & 1u)) continue;
+                const SymmetryPlane& pl = planes[near[b]];
+                r[pl.axis] = 2.0 * pl.position - r[pl.axis];
+                flip ^= 1u << pl.axis;
+            }
+            P.r.set(g, r);
+            copy_ghost_state(P, g, i, flip);
+            P.ghost_src[g - n] = static_cast<std::uint32_t>(i);
+            P.ghost_flip[g - n] = static_cast<std::uint8_t>(flip);
+            ++g;
+        }
+    }
+}
+
+void sync_ghosts(Particles& P) {
+    const std::size_t n = P.n_real, ng = P.n_ghost();
+#pragma omp parallel for schedule(static)
+    for (std::size_t k = 0; k < ng; ++k) {
+        const std::size_t g = n + k, s = P.ghost_src[k];
+        const unsigned flip = P.ghost_flip[k];
+        for (int c = 0; c < 9; ++c) {
+            const double sign = flip_sign(flip, c / 3) * flip_sign(flip, c % 3);
+            P.T.c[c][g] = sign * P.T.c[c][s];
+        }
+        P.cs[g] = P.cs[s];
+        P.p[g] = P.p[s];
+        P.failed[g] = P.failed[s];
+    }
+}
+
+}  // namespace fragsph

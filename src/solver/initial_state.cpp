@@ -1,0 +1,45 @@
+/** @file
+ *  @brief Initial state from the body spec. */
+#include "solver/initial_state.hpp"
+
+#include "core/body.hpp"
+
+namespace fragsph {
+
+Particles make_particles(const std::vector<Vec3>& sites, double a, double rho0, const Vec3& v) {
+    Particles P;
+    const std::size_t n = sites.size();
+    P.n_real = n;
+    P.resize(n);
+    for (std::size_t i = 0; i < n; ++i) {
+        P.r.set(i, sites[i]);
+        P.v.set(i, v);
+        P.mass[i] = rho0 * a * a * a;
+        P.rho[i] = rho0;
+        P.e[i] = 0.0;
+        P.S.set(i, Sym6{0, 0, 0, 0, 0, 0});
+        P.eps_p[i] = 0.0;
+        P.eps_rate[i] = 0.0;
+        P.failed[i] = 0;
+    }
+    return P;
+}
+
+Particles make_initial_state(const RunConfig& cfg) {
+    const BodySpec& b = cfg.body;
+    std::vector<Vec3> sites;
+    switch (b.shape) {
+        case Shape::Sphere:
+            sites = make_sphere(b.diameter, b.lattice, b.rotation, Vec3::Unit(b.rotation_axis));
+            break;
+        case Shape::Slab:
+            sites = make_slab(b.length, b.width, b.height, b.lattice);
+            break;
+        case Shape::Cylinder:
+            sites = make_cylinder(b.radius, b.length, b.lattice);
+            break;
+    }
+    return make_particles(sites, b.lattice, cfg.prop.material.rho0, Vec3(-cfg.velocity, 0.0, 0.0));
+}
+
+}  // namespace fragsph

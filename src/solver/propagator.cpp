@@ -1,0 +1,203 @@
+/** @file
+ *  @brief The propagator's step recipe. */
+#include "solver/propagator.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "physics/constitutive.hpp"
+#include "physics/fracture.hpp"
+#include "physics/strength.hpp"
+#include "solver/health.hpp"
+
+namespace fragsph {
+
+namespace {
+template <class T>
+void copy_real(std::vector<T>& dst, const std::vector<T>& src, std::size_t n) {
+    dst.resize(n);
+    std::copy(src.begin(), src.begin() + static_cast<std::ptrdiff_t>(n), dst.begin());
+}
+void copy_real(VecField& dst, const VecField& src, std::size_t n) {
+    copy_real(dst.x, src.x, n), copy_real(dst.y, src.y, n), copy_real(dst.z, src.z, n);
+}
+void copy_real(SymField& dst, const SymField& src, std::size_t n) {
+    for (int c = 0; c < 6; ++c) copy_real(dst.c[c], src.c[c], n);
+}
+}  // namespace
+
+Propagator::Propagator(PropagatorConfig cfg, Particles initial)
+    : cfg_(std::move(cfg)), P_(std::move(initial)) {
+    P_.n_real = P_.size();
+    P_.resize(P_.n_real);
+    evaluate();
+    if (auto h = check_health(P_)) throw NonFiniteError(0, 0.0, *h);
+}
+
+void Propagator::evaluate() {
+    const double support = cfg_.sph.kernel.support();
+    {
+        auto s = timers_.scope(Phase::Ghosts);
+        build_ghosts(P_, cfg_.planes, support);
+    }
+    {
+        auto s = timers_.scope(Phase::Neighbors);
+        grid_.build(P_.r.x, P_.r.y, P_.r.z, support);
+        nl_.build(P_, grid_, support);
+    }
+    {
+        auto s = timers_.scope(Phase::GradientPass);
+        gradient_pass(P_, nl_, cfg_.sph);
+    }
+    {
+        auto s = timers_.scope(Phase::Constitutive);
+        constitutive_pass(P_, cfg_.material);
+        sync_ghosts(P_);
+    }
+    {
+        auto s = timers_.scope(Phase::ForcePass);
+        force_pass(P_, nl_, cfg_.sph, mu_max_);
+    }
+    dt_ = stable_dt();
+}
+
+double Propagator::stable_dt() const {
+    const std::size_t n = P_.n_real;
+    const double h = cfg_.sph.kernel.h;
+    const double a = cfg_.sph.av_alpha, b = cfg_.sph.av_beta;
+    double sig = 0.0;
+#pragma omp parallel for reduction(max : sig) schedule(static)
+    for (std::size_t i = 0; i < n; ++i) {
+        const double c = P_.cs[i];
+        const double speed = std::sqrt(P_.v.x[i] * P_.v.x[i] + P_.v.y[i] * P_.v.y[i] + P_.v.z[i] * P_.v.z[i]);
+        // Courant with the particle speed (DESIGN 3) and Monaghan's viscous signal c + 0.6 (alpha c + beta
+        // mu).
+        sig = std::max({sig, c + speed, c + 0.6 * (a * c + b * mu_max_[i])});
+    }
+    return sig > 0.0 ? cfg_.cfl * h / sig : cfg_.cfl * h;
+}
+
+void Propagator::save_step_start() {
+    const std::size_t n = P_.n_real;
+    copy_real(v0_, P_.v, n), copy_real(a0_, P_.acc, n);
+    copy_real(rho0_, P_.rho, n), copy_real(e0_, P_.e, n), copy_real(epsp0_, P_.eps_p, n);
+    copy_real(drho0_, P_.drho, n), copy_real(de0_, P_.de, n);
+    copy_real(S0_, P_.S, n), copy_real(dS0_, P_.dS, n);
+}
+
+void Propagator::predict(double dt) {
+    const std::size_t n = P_.n_real;
+    const Material& mat = cfg_.material;
+    const double G = mat.shear_modulus();
+#pragma omp parallel for schedule(static)
+    for (std::size_t i = 0; i < n; ++i) {
+        P_.r.x[i] += dt * v0_.x[i] + 0.5 * dt * dt * a0_.x[i];
+        P_.r.y[i] += dt * v0_.y[i] + 0.5 * dt * dt * a0_.y[i];
+        P_.r.z[i] += dt * v0_.z[i] + 0.5 * dt * dt * a0_.z[i];
+        P_.v.x[i] = v0_.x[i] + dt * a0_.x[i];
+        P_.v.y[i] = v0_.y[i] + dt * a0_.y[i];
+        P_.v.z[i] = v0_.z[i] + dt * a0_.z[i];
+        P_.rho[i] = rho0_[i] + dt * drho0_[i];
+        P_.e[i] = e0_[i] + dt * de0_[i];
+        if (G > 0.0 && !P_.failed[i]) {
+            Sym6 trial;
+            for (int c = 0; c < 6; ++c) trial[c] = S0_.c[c][i] + dt * dS0_.c[c][i];
+            P_.S.set(i, radial_return(mat.yield, trial, epsp0_[i], G, dt, mat.temperature(P_.e[i])).S);
+        }
+    }
+}
+
+void Propagator::correct(double dt) {
+    const std::size_t n = P_.n_real;
+    const Material& mat = cfg_.material;
+    const double G = mat.shear_modulus();
+    const double hdt = 0.5 * dt;
+#pragma omp parallel for schedule(static)
+    for (std::size_t i = 0; i < n; ++i) {
+        P_.v.x[i] = v0_.x[i] + hdt * (a0_.x[i] + P_.acc.x[i]);
+        P_.v.y[i] = v0_.y[i] + hdt * (a0_.y[i] + P_.acc.y[i]);
+        P_.v.z[i] = v0_.z[i] + hdt * (a0_.z[i] + P_.acc.z[i]);
+        P_.rho[i] = rho0_[i] + hdt * (drho0_[i] + P_.drho[i]);
+        P_.e[i] = e0_[i] + hdt * (de0_[i] + P_.de[i]);
+        if (G > 0.0 && !P_.failed[i]) {
+            Sym6 trial;
+            for (int c = 0; c < 6; ++c) trial[c] = S0_.c[c][i] + hdt * (dS0_.c[c][i] + P_.dS.c[c][i]);
+            const ReturnResult rr =
+                radial_return(mat.yield, trial, epsp0_[i], G, dt, mat.temperature(P_.e[i]));
+            P_.S.set(i, rr.S);
+            P_.eps_p[i] = epsp0_[i] + rr.deps;
+            P_.eps_rate[i] = rr.deps / dt;
+        }
+    }
+}
+
+void Propagator::fracture() {
+    const Material& mat = cfg_.material;
+    if (!mat.fracture) return;
+    const std::size_t n = P_.n_real;
+#pragma omp parallel for schedule(static)
+    for (std::size_t i = 0; i < n; ++i) {
+        if (P_.failed[i]) continue;
+        const double p = particle_pressure(mat, P_.rho[i], P_.e[i], false);
+        if (spalls(p, P_.S.get(i), mat.sigma_p)) {
+            P_.failed[i] = 1;
+            P_.S.set(i, Sym6{0, 0, 0, 0, 0, 0});
+        }
+    }
+}
+
+void Propagator::step() {
+    const double dt = dt_;
+    {
+        auto s = timers_.scope(Phase::Integrate);
+        save_step_start();
+        predict(dt);
+    }
+    evaluate();  // rates at the predicted state; sets the next dt_
+    {
+        auto s = timers_.scope(Phase::Integrate);
+        correct(dt);
+    }
+    {
+        auto s = timers_.scope(Phase::Fracture);
+        fracture();
+    }
+    t_ += dt;
+    ++steps_;
+    {
+        auto s = timers_.scope(Phase::Health);
+        // Refresh the pressure of the corrected state so output and checks see it.
+        const std::size_t n = P_.n_real;
+#pragma omp parallel for schedule(static)
+        for (std::size_t i = 0; i < n; ++i)
+            P_.p[i] = particle_pressure(cfg_.material, P_.rho[i], P_.e[i], P_.failed[i] != 0);
+        if (auto h = check_health(P_)) throw NonFiniteError(steps_, t_, *h);
+    }
+}
+
+double Propagator::kinetic_energy() const {
+    double ek = 0.0;
+    for (std::size_t i = 0; i < P_.n_real; ++i)
+        ek += 0.5 * P_.mass[i] * (P_.v.x[i] * P_.v.x[i] + P_.v.y[i] * P_.v.y[i] + P_.v.z[i] * P_.v.z[i]);
+    return ek;
+}
+
+double Propagator::internal_energy() const {
+    double ei = 0.0;
+    for (std::size_t i = 0; i < P_.n_real; ++i) ei += P_.mass[i] * P_.e[i];
+    return ei;
+}
+
+Vec3 Propagator::momentum() const {
+    Vec3 p = Vec3::Zero();
+    for (std::size_t i = 0; i < P_.n_real; ++i) p += P_.mass[i] * P_.v.get(i);
+    return p;
+}
+
+Vec3 Propagator::angular_momentum() const {
+    Vec3 l = Vec3::Zero();
+    for (std::size_t i = 0; i < P_.n_real; ++i) l += P_.mass[i] * P_.r.get(i).cross(P_.v.get(i));
+    return l;
+}
+
+}  // namespace fragsph

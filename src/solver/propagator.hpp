@@ -1,0 +1,79 @@
+/** @file
+ *  @brief The propagator: one time step as a straight-line recipe.
+ *
+ *  evaluate():  ghosts -> cell list -> neighbours -> gradient pass -> constitutive -> ghost sync ->
+ *               force pass -> time step
+ *  step():      predict (x by velocity Verlet; v, rho, e, S by Euler, S returned to the yield surface) ->
+ *               evaluate at the predicted state -> correct (trapezoidal v, rho, e, S; radial return with
+ *               plastic strain update) -> fracture -> health check.
+ *  One neighbour search and two passes per step. Positions follow velocity Verlet, so with forces of zero
+ *  net torque the angular momentum is conserved to round-off. */
+#pragma once
+
+#include <array>
+#include <string>
+#include <vector>
+
+#include "core/cell_grid.hpp"
+#include "core/neighbor_list.hpp"
+#include "core/particles.hpp"
+#include "physics/material.hpp"
+#include "physics/sph_passes.hpp"
+#include "physics/symmetry_planes.hpp"
+#include "solver/timers.hpp"
+
+namespace fragsph {
+
+struct PropagatorConfig {
+    SphParams sph;
+    Material material;
+    std::vector<SymmetryPlane> planes;
+    double cfl = 0.3;  ///< Courant number [-]
+};
+
+class Propagator {
+public:
+    /// Takes the initial real particles (P.n_real == P.size()); evaluates the rates at t = 0.
+    Propagator(PropagatorConfig cfg, Particles initial);
+
+    /// Advances one step of dt(); throws NonFiniteError if the state goes non-finite.
+    void step();
+
+    double time() const { return t_; }
+    double dt() const { return dt_; }
+    long steps() const { return steps_; }
+    const Particles& particles() const { return P_; }
+    Particles& particles() { return P_; }
+    const NeighborList& neighbors() const { return nl_; }
+    const PropagatorConfig& config() const { return cfg_; }
+    const Timers& timers() const { return timers_; }
+
+    double kinetic_energy() const;   ///< [J] of the real particles
+    double internal_energy() const;  ///< [J] of the real particles
+    Vec3 momentum() const;           ///< [kg m/s]
+    Vec3 angular_momentum() const;   ///< about the origin [kg m^2/s]
+
+private:
+    void evaluate();
+    void save_step_start();
+    void predict(double dt);
+    void correct(double dt);
+    void fracture();
+    double stable_dt() const;
+
+    PropagatorConfig cfg_;
+    Particles P_;
+    CellGrid grid_;
+    NeighborList nl_;
+    std::vector<double> mu_max_;
+    Timers timers_;
+    double t_ = 0.0, dt_ = 0.0;
+    long steps_ = 0;
+
+    // State and rates at the start of the step (n), for the corrector.
+    VecField v0_, a0_;
+    std::vector<double> rho0_, e0_, drho0_, de0_, epsp0_;
+    SymField S0_, dS0_;
+};
+
+}  // namespace fragsph

@@ -1,0 +1,101 @@
+/** @file
+ *  @brief The run loop. */
+#include "solver/run_loop.hpp"
+
+#include <chrono>
+#include <cmath>
+
+#include "solver/initial_state.hpp"
+
+namespace fragsph {
+
+namespace {
+bool same_census(const Census& a, const Census& b) {
+    return a.n_fragments == b.n_fragments && a.largest_particles == b.largest_particles;
+}
+}  // namespace
+
+RunResult run_impact(const RunConfig& cfg, RunObserver& obs) {
+    return run_impact(cfg, make_initial_state(cfg), obs);
+}
+
+RunResult run_impact(const RunConfig& cfg, Particles initial, RunObserver& obs) {
+    using clock = std::chrono::steady_clock;
+    const auto wall0 = clock::now();
+    Propagator prop(cfg.prop, std::move(initial));
+    RunResult res;
+    res.n_particles = prop.particles().n_real;
+    res.energy_initial = prop.kinetic_energy() + prop.internal_energy();
+    const double d_link = cfg.link * cfg.body.lattice;
+    const StopSpec& st = cfg.stop;
+    const double t_stop = st.automatic ? st.t_max : st.t_end;
+
+    auto take_census = [&](double t) {
+        FragmentCatalog cat = find_fragments(prop.particles(), d_link);
+        CensusRow row{t, census_of(cat)};
+        res.history.push_back(row);
+        obs.on_census(row);
+        return cat;
+    };
+
+    FragmentCatalog cat = take_census(0.0);
+    res.total_mass = cat.total_mass;
+    double next_census = st.census_every;
+    double next_snap = cfg.vtu_every > 0.0 ? 0.0 : INFINITY;
+    if (cfg.vtu_every > 0.0) {
+        obs.on_snapshot(prop, cat.label);
+        next_snap = cfg.vtu_every;
+    }
+    double settled_since = 0.0;  // time from which the census has been unchanged
+    auto last_progress = clock::now();
+
+    while (true) {
+        if (st.max_steps > 0 && prop.steps() >= st.max_steps) {
+            res.stop_reason = "max_steps";
+            break;
+        }
+        if (prop.time() >= t_stop * (1.0 - 1e-12)) {
+            res.stop_reason = st.automatic ? "t_max" : "t_end";
+            break;
+        }
+        prop.step();
+        const double t = prop.time();
+        if (t >= next_census || t >= t_stop) {
+            const Census prev = res.history.back().census;
+            cat = take_census(t);
+            if (!same_census(prev, res.history.back().census)) settled_since = t;
+            next_census += st.census_every * std::ceil((t - next_census) / st.census_every + 1e-12);
+            if (st.automatic && t >= st.t_min && t - settled_since >= st.t_window) {
+                res.stop_reason = "census settled";
+                break;
+            }
+        }
+        if (t >= next_snap) {
+            obs.on_snapshot(prop, find_fragments(prop.particles(), d_link).label);
+            next_snap += cfg.vtu_every * std::ceil((t - next_snap) / cfg.vtu_every + 1e-12);
+        }
+        const auto now = clock::now();
+        if (now - last_progress > std::chrono::seconds(1)) {
+            last_progress = now;
+            const double wall = std::chrono::duration<double>(now - wall0).count();
+            const double target = st.automatic ? std::max(st.t_min + st.t_window, t) : st.t_end;
+            const double eta = t > 0.0 ? wall * (target - t) / t : -1.0;
+            obs.on_progress(prop, res.history.back().census.n_fragments, eta);
+        }
+    }
+    if (res.history.back().t != prop.time()) cat = take_census(prop.time());
+    res.steps = prop.steps();
+    res.t_end = prop.time();
+    res.catalog = std::move(cat);
+    res.census = census_of(res.catalog);
+    std::size_t failed = 0;
+    for (std::size_t i = 0; i < prop.particles().n_real; ++i) failed += prop.particles().failed[i];
+    res.failed_fraction = static_cast<double>(failed) / static_cast<double>(res.n_particles);
+    res.energy_final = prop.kinetic_energy() + prop.internal_energy();
+    res.mean_neighbors = prop.neighbors().mean_count();
+    res.timers = prop.timers();
+    res.wall_seconds = std::chrono::duration<double>(clock::now() - wall0).count();
+    return res;
+}
+
+}  // namespace fragsph

@@ -1,0 +1,53 @@
+/** @file
+ *  @brief One impact run from the initial state to the stop: steps, census history, the automatic stop
+ *  (census unchanged over t_window after t_min), snapshots and progress through an observer. */
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "analysis/fragments.hpp"
+#include "solver/propagator.hpp"
+#include "solver/run_config.hpp"
+
+namespace fragsph {
+
+struct CensusRow {
+    double t = 0.0;  ///< [s]
+    Census census;
+};
+
+struct RunResult {
+    std::size_t n_particles = 0;
+    double total_mass = 0.0;  ///< [kg]
+    long steps = 0;
+    double t_end = 0.0;  ///< [s]
+    double wall_seconds = 0.0;
+    std::string stop_reason;  ///< "t_end", "census settled", "t_max", "max_steps"
+    std::vector<CensusRow> history;
+    FragmentCatalog catalog;  ///< at the end
+    Census census;            ///< of the final catalog
+    double failed_fraction = 0.0;
+    double energy_initial = 0.0, energy_final = 0.0;  ///< kinetic + internal [J]
+    double mean_neighbors = 0.0;
+    Timers timers;
+};
+
+/// Hooks for output; the defaults do nothing.
+class RunObserver {
+public:
+    virtual ~RunObserver() = default;
+    virtual void on_census(const CensusRow&) {}
+    /// A snapshot at time p.time(); labels: fragment id of each real particle.
+    virtual void on_snapshot(const Propagator&, const std::vector<std::uint32_t>& /*labels*/) {}
+    /// Called about once a wall second with the estimated seconds left (negative: unknown).
+    virtual void on_progress(const Propagator&, std::size_t /*n_fragments*/, double /*eta_s*/) {}
+};
+
+/// Runs cfg to its stop. Throws NonFiniteError if the state goes non-finite.
+RunResult run_impact(const RunConfig& cfg, RunObserver& obs);
+
+/// Same from a given initial state (tests and verification problems).
+RunResult run_impact(const RunConfig& cfg, Particles initial, RunObserver& obs);
+
+}  // namespace fragsph
