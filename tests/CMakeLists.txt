@@ -1,1 +1,40 @@
+find_package(GTest REQUIRED)
+include(GoogleTest)
 
+# One binary per layer; DESIGN 6: the default suite runs with OMP_NUM_THREADS=1 and 2.
+function(fragsph_test name)
+  add_executable(${name} ${ARGN})
+  target_link_libraries(${name} PRIVATE fragsph_lib GTest::gtest_main)
+  target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+  target_compile_definitions(${name} PRIVATE FRAGSPH_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+    FRAGSPH_BINARY="$<TARGET_FILE:fragsph>")
+  gtest_discover_tests(${name} TEST_SUFFIX "/omp1" PROPERTIES ENVIRONMENT "OMP_NUM_THREADS=1" LABELS unit
+    DISCOVERY_TIMEOUT 30)
+  gtest_discover_tests(${name} TEST_SUFFIX "/omp2" PROPERTIES ENVIRONMENT "OMP_NUM_THREADS=2" LABELS unit
+    DISCOVERY_TIMEOUT 30)
+endfunction()
+
+fragsph_test(core_tests core/kernel_test.cpp core/body_test.cpp core/neighbor_test.cpp)
+fragsph_test(physics_tests physics/eos_test.cpp physics/strength_test.cpp physics/fracture_test.cpp
+  physics/sph_passes_test.cpp)
+fragsph_test(io_tests io/units_test.cpp io/deck_test.cpp io/output_test.cpp)
+fragsph_test(analysis_tests analysis/fragments_test.cpp)
+add_dependencies(io_tests fragsph)
+
+# Solver verification: heavier, run once with 2 threads (thread independence is its own test).
+add_executable(solver_tests solver/planar_impact_test.cpp solver/conservation_test.cpp solver/behaviour_test.cpp
+  solver/health_test.cpp support/deck_run.cpp)
+target_link_libraries(solver_tests PRIVATE fragsph_lib GTest::gtest_main)
+target_include_directories(solver_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_compile_definitions(solver_tests PRIVATE FRAGSPH_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+gtest_discover_tests(solver_tests PROPERTIES ENVIRONMENT "OMP_NUM_THREADS=2" LABELS verification
+  DISCOVERY_TIMEOUT 30)
+
+# The CLI as a user runs it: determinism across thread counts, exit codes, VTU readable by meshio.
+add_test(NAME cli.determinism_1_vs_2_threads
+  COMMAND ${CMAKE_COMMAND} -E env bash ${CMAKE_CURRENT_SOURCE_DIR}/app/determinism_test.sh $<TARGET_FILE:fragsph>)
+add_test(NAME cli.exit_codes
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/app/exit_codes_test.sh $<TARGET_FILE:fragsph> ${PROJECT_SOURCE_DIR})
+add_test(NAME cli.vtu_readable_by_meshio
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/app/vtu_test.sh $<TARGET_FILE:fragsph> ${CMAKE_CURRENT_SOURCE_DIR})
+set_tests_properties(cli.determinism_1_vs_2_threads cli.exit_codes cli.vtu_readable_by_meshio PROPERTIES LABELS cli)

@@ -64,14 +64,6 @@ Material build_material(Deck& d) {
                fmt::format("melting temperature {} K must exceed T0 = {} K", m.yield.Tm, m.T0));
     if (m.has_strength() && !(m.G > 0.0))
         d.fail("material.G", "the shear modulus must be > 0 Pa when material.strength is not \"none\"");
-    if (m.has_strength()) {
-        // Poisson ratio implied by K = rho0 c0^2 and G must be physical.
-        const double K = rho0 * c0 * c0, nu = (3.0 * K - 2.0 * m.G) / (2.0 * (3.0 * K + m.G));
-        if (!(nu > -1.0 && nu < 0.5))
-            d.fail(
-                "material.G",
-                fmt::format("implies Poisson ratio {:.4f} with K = rho0 c0^2; allowed: -1 < nu < 0.5", nu));
-    }
     return m;
 }
 

@@ -3,6 +3,8 @@
  */
 #pragma once
 
+#include <algorithm>
+
 #include "physics/eos.hpp"
 #include "physics/strength.hpp"
 
@@ -24,6 +26,13 @@ struct Material {
 
     /// Temperature [K] from specific internal energy e [J/kg] (e = 0 at T0).
     double temperature(double e) const { return T0 + e / Cv; }
+    /// Density [kg/m^3] at which a failed particle with energy e [J/kg] is stress-free (EOS p = 0 in
+    /// tension). A failed particle carries no tension, so expanding it further only opens voids (cracks):
+    /// its density is kept at or above this value (floored at rho0/20).
+    double stress_free_density(double e) const {
+        const double mu = eos_kind == EosKind::MieGruneisen ? -mg.gamma0 * e / (mg.c0 * mg.c0) : 0.0;
+        return rho0 * std::max(0.05, 1.0 + std::min(mu, 0.0));
+    }
     bool has_strength() const { return yield.kind != StrengthKind::None; }
     double shear_modulus() const { return has_strength() ? G : 0.0; }
 };

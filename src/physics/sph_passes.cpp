@@ -27,8 +27,9 @@ inline void gradient_kernel(Particles& P, const NeighborList& nl, const SphParam
     }
     Mat3 C = Mat3::Identity();
     if (sp.corrected) {
-        const double det = B.determinant();
-        if (det > sp.min_det_B) C = B.inverse().transpose();
+        const double fill = B.trace() / 3.0;
+        if (fill > sp.min_fill && B.determinant() > sp.min_isotropy * fill * fill * fill)
+            C = B.inverse().transpose();
     }
     P.corr.set(i, C);
     P.L.set(i, A * C.transpose());

@@ -23,11 +23,14 @@ namespace fragsph {
 
 struct SphParams {
     Kernel kernel;
-    bool corrected = true;    ///< kernel-gradient correction on/off (off: C = I)
-    double av_alpha = 1.0;    ///< linear viscosity coefficient [-]
-    double av_beta = 2.0;     ///< quadratic viscosity coefficient [-]
-    double av_eta = 0.1;      ///< eta/h in mu_ij = h v_ij.r_ij / (r_ij^2 + eta^2) [-]
-    double min_det_B = 0.05;  ///< below this det(B) the correction is dropped (too few neighbours) [-]
+    bool corrected = true;  ///< kernel-gradient correction on/off (off: C = I)
+    double av_alpha = 1.0;  ///< linear viscosity coefficient [-]
+    double av_beta = 2.0;   ///< quadratic viscosity coefficient [-]
+    double av_eta = 0.1;    ///< eta/h in mu_ij = h v_ij.r_ij / (r_ij^2 + eta^2) [-]
+    /// The correction is dropped (C = I) where B is near-singular: det(B) / (tr(B)/3)^3 below min_isotropy
+    /// (neighbours on a line or in a plane), or tr(B)/3 below min_fill (a nearly empty neighbourhood).
+    double min_isotropy = 0.01;
+    double min_fill = 0.1;
 };
 
 /// Pass 1: fills P.corr and P.L of the real particles.

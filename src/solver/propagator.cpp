@@ -99,6 +99,7 @@ void Propagator::predict(double dt) {
         P_.v.z[i] = v0_.z[i] + dt * a0_.z[i];
         P_.rho[i] = rho0_[i] + dt * drho0_[i];
         P_.e[i] = e0_[i] + dt * de0_[i];
+        if (P_.failed[i]) P_.rho[i] = std::max(P_.rho[i], mat.stress_free_density(P_.e[i]));
         if (G > 0.0 && !P_.failed[i]) {
             Sym6 trial;
             for (int c = 0; c < 6; ++c) trial[c] = S0_.c[c][i] + dt * dS0_.c[c][i];
@@ -119,6 +120,7 @@ void Propagator::correct(double dt) {
         P_.v.z[i] = v0_.z[i] + hdt * (a0_.z[i] + P_.acc.z[i]);
         P_.rho[i] = rho0_[i] + hdt * (drho0_[i] + P_.drho[i]);
         P_.e[i] = e0_[i] + hdt * (de0_[i] + P_.de[i]);
+        if (P_.failed[i]) P_.rho[i] = std::max(P_.rho[i], mat.stress_free_density(P_.e[i]));
         if (G > 0.0 && !P_.failed[i]) {
             Sym6 trial;
             for (int c = 0; c < 6; ++c) trial[c] = S0_.c[c][i] + hdt * (dS0_.c[c][i] + P_.dS.c[c][i]);

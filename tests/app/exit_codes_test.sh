@@ -1,0 +1,39 @@
+#!/usr/bin/env bash
+# Bad input: exit code 2 and exactly one error line on stderr naming the problem.
+set -uo pipefail
+bin=$1
+src=$2
+d=$(mktemp -d)
+trap 'rm -rf "$d"' EXIT
+fail=0
+expect() {  # expect CODE PATTERN -- command...
+  local code=$1 pattern=$2
+  shift 3
+  "$@" > /dev/null 2> "$d/err"
+  local got=$?
+  local lines
+  lines=$(wc -l < "$d/err")
+  if [ "$got" != "$code" ] || [ "$lines" != 1 ] || ! grep -q -- "$pattern" "$d/err"; then
+    echo "FAIL: $* -> exit $got, $lines lines: $(cat "$d/err")"
+    fail=1
+  else
+    echo "ok: exit $got: $(cat "$d/err")"
+  fi
+}
+printf '[body]\ndiamter = "3 mm"\n' > "$d/typo.toml"
+printf '[material]\nrho0 = -2710.0\n' > "$d/neg.toml"
+printf '[material]\npoisson = 0.5\n' > "$d/poisson.toml"
+printf '[body]\nlattice = "5 mm"\n' > "$d/lattice.toml"
+expect 2 "typo.toml:2: unknown key 'body.diamter'" -- "$bin" run "$d/typo.toml" --out "$d/o"
+expect 2 "material.rho0" -- "$bin" run "$d/neg.toml" --out "$d/o"
+expect 2 "material.poisson" -- "$bin" run "$d/poisson.toml" --out "$d/o"
+expect 2 "body.diameter" -- "$bin" run "$d/lattice.toml" --out "$d/o"
+expect 2 "cannot read" -- "$bin" run "$d/missing.toml" --out "$d/o"
+expect 2 "impact.velocity" -- "$bin" run --set "impact.velocity=0.6 km" --out "$d/o"
+expect 2 "unknown key" -- "$bin" run --set "impact.speed=1" --out "$d/o"
+"$bin" --help > /dev/null || { echo "FAIL: --help"; fail=1; }
+"$bin" run --help > /dev/null || { echo "FAIL: run --help"; fail=1; }
+"$bin" --version | grep -q fragsph || { echo "FAIL: --version"; fail=1; }
+"$bin" deck > "$d/deck.toml" && "$bin" run "$d/deck.toml" --set run.max_steps=2 -q --out "$d/o" > /dev/null \
+  || { echo "FAIL: the printed deck does not run"; fail=1; }
+exit $fail

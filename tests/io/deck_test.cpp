@@ -1,0 +1,129 @@
+/** @file
+ *  @brief Decks: defaults, overrides, the resolved deck round trip, and one clear error per bad input. */
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "core/body.hpp"
+#include "io/config_builder.hpp"
+#include "io/deck.hpp"
+#include "io/deck_schema.hpp"
+#include "solver/initial_state.hpp"
+
+using namespace fragsph;
+
+namespace {
+RunConfig build(const std::string& text, const std::vector<std::string>& sets = {}) {
+    Deck d = Deck::from_text(text, "t.toml");
+    for (const auto& s : sets) d.set(s);
+    d.resolve();
+    RunConfig cfg = build_run_config(d);
+    check_planes_against_body(d, cfg, make_initial_state(cfg));
+    return cfg;
+}
+std::string error_of(const std::string& text, const std::vector<std::string>& sets = {}) {
+    try {
+        build(text, sets);
+    } catch (const DeckError& e) {
+        return e.what();
+    }
+    return "";
+}
+bool contains(const std::string& s, const std::string& part) {
+    return s.find(part) != std::string::npos;
+}
+}  // namespace
+
+TEST(Deck, DefaultDeckHasThePaperMaterial) {
+    const RunConfig c = build(default_deck_text());
+    EXPECT_DOUBLE_EQ(c.prop.material.rho0, 2710.0);
+    EXPECT_DOUBLE_EQ(c.prop.material.mg.c0, 5328.0);
+    EXPECT_DOUBLE_EQ(c.prop.material.sigma_p, 1.15e9);
+    EXPECT_DOUBLE_EQ(c.prop.material.yield.A, 337e6);
+    EXPECT_DOUBLE_EQ(c.body.diameter, 3e-3);
+    EXPECT_DOUBLE_EQ(c.body.lattice, 0.198e-3);
+    EXPECT_DOUBLE_EQ(c.velocity, 600.0);
+    EXPECT_DOUBLE_EQ(c.prop.sph.kernel.h, 1.2 * 0.198e-3);
+    ASSERT_EQ(c.prop.planes.size(), 1u);
+    EXPECT_TRUE(c.stop.automatic);
+    EXPECT_NEAR(c.stop.t_min, 10 * 3e-3 / 5328.0, 1e-15);
+}
+
+TEST(Deck, SetOverridesWithOrWithoutQuotes) {
+    const RunConfig c =
+        build("", {"impact.velocity=0.55 km/s", "body.shape=sphere", "material.eps0=\"1e6 1/s\"",
+                   "run.threads=2", "sph.gradient_correction=false"});
+    EXPECT_DOUBLE_EQ(c.velocity, 550.0);
+    EXPECT_DOUBLE_EQ(c.prop.material.yield.eps0, 1e6);
+    EXPECT_EQ(c.threads, 2);
+    EXPECT_FALSE(c.prop.sph.corrected);
+}
+
+TEST(Deck, ResolvedDeckRerunsIdentically) {
+    Deck d = Deck::from_text(default_deck_text(), "d");
+    d.set("body.rotation=random");
+    d.set("run.seed=42");
+    d.resolve();
+    const RunConfig c1 = build_run_config(d);
+    const std::string text = d.resolved_text();
+    Deck d2 = Deck::from_text(text, "resolved.toml");
+    d2.resolve();
+    const RunConfig c2 = build_run_config(d2);
+    EXPECT_EQ(c1.body.rotation, c2.body.rotation);  // bit-identical, including the drawn angle
+    EXPECT_GT(c1.body.rotation, 0.0);
+    EXPECT_LT(c1.body.rotation, 0.5 * 3.14159266);
+    EXPECT_EQ(c1.stop.t_min, c2.stop.t_min);
+    EXPECT_EQ(c1.prop.sph.kernel.h, c2.prop.sph.kernel.h);
+    EXPECT_EQ(c1.prop.material.mg.c0, c2.prop.material.mg.c0);
+    EXPECT_EQ(d2.resolved_text().substr(d2.resolved_text().find('\n')), text.substr(text.find('\n')));
+}
+
+TEST(DeckErrors, UnknownKeyNamesFileAndLine) {
+    const std::string e = error_of("[body]\nshape = \"sphere\"\ndiamter = \"3 mm\"\n");
+    EXPECT_TRUE(contains(e, "t.toml:3")) << e;
+    EXPECT_TRUE(contains(e, "body.diamter")) << e;
+    EXPECT_TRUE(contains(error_of("[bodies]\nx = 1\n"), "unknown section")) << error_of("[bodies]\nx = 1\n");
+    EXPECT_TRUE(contains(error_of("", {"impact.speed=3"}), "--set impact.speed=3"));
+}
+
+TEST(DeckErrors, BadUnitAndOutOfRange) {
+    std::string e = error_of("[impact]\nvelocity = \"0.6 km\"\n");
+    EXPECT_TRUE(contains(e, "t.toml:2") && contains(e, "impact.velocity") && contains(e, "km/s")) << e;
+    e = error_of("[material]\nrho0 = -5.0\n");
+    EXPECT_TRUE(contains(e, "material.rho0") && contains(e, "0 < x")) << e;
+    e = error_of("[material]\npoisson = 0.5\n");
+    EXPECT_TRUE(contains(e, "material.poisson") && contains(e, "< 0.5")) << e;
+    e = error_of("[sph]\nkernel = \"gaussian\"\n");
+    EXPECT_TRUE(contains(e, "one of cubic-spline, wendland-c2")) << e;
+    e = error_of("[run]\nthreads = 1.5\n");
+    EXPECT_TRUE(contains(e, "run.threads") && contains(e, "integer")) << e;
+}
+
+TEST(DeckErrors, PhysicallyImpossibleCombinations) {
+    std::string e = error_of("[body]\ndiameter = \"0.1 mm\"\nlattice = \"0.2 mm\"\n");
+    EXPECT_TRUE(contains(e, "body.diameter") && contains(e, "lattice")) << e;
+    e = error_of("[material]\nTm = \"200 K\"\n");
+    EXPECT_TRUE(contains(e, "material.Tm")) << e;
+    e = error_of("[material]\nG = 0.0\n");  // Johnson-Cook strength without a shear modulus
+    EXPECT_TRUE(contains(e, "material.G") && contains(e, "> 0")) << e;
+    e = error_of("[boundary]\nplanes = [\"x = 2 mm\"]\n");
+    EXPECT_TRUE(contains(e, "boundary.planes") && contains(e, "cuts")) << e;
+    e = error_of("[material]\nsigma_p = \"1 GPa\"\n[fracture]\nsigma_p = \"2 GPa\"\n");
+    EXPECT_TRUE(contains(e, "not both")) << e;
+}
+
+TEST(DeckErrors, UnreadableFileAndBadToml) {
+    try {
+        Deck::from_file("/nonexistent/deck.toml");
+        FAIL();
+    } catch (const DeckError& e) {
+        EXPECT_TRUE(contains(e.what(), "/nonexistent/deck.toml")) << e.what();
+    }
+    EXPECT_THROW(Deck::from_text("[body\nshape = 1", "bad.toml"), DeckError);
+}
+
+TEST(Deck, PoissonRatioDerivesTheShearModulus) {
+    const RunConfig c = build("[material]\npoisson = 0.3\n");
+    const double K = 2710.0 * 5328.0 * 5328.0;
+    EXPECT_NEAR(c.prop.material.G, 3 * K * 0.4 / 2.6, 1.0);
+}

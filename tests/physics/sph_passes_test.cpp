@@ -1,0 +1,85 @@
+/** @file
+ *  @brief SPH passes on hand-made particle sets: the corrected velocity gradient is exact for linear
+ *  fields (also at the free surface), and uniform stress gives no force in the interior. */
+#include <gtest/gtest.h>
+
+#include "core/body.hpp"
+#include "core/cell_grid.hpp"
+#include "core/neighbor_list.hpp"
+#include "physics/sph_passes.hpp"
+#include "solver/initial_state.hpp"
+
+using namespace fragsph;
+
+namespace {
+struct PassSetup {
+    Particles P;
+    NeighborList nl;
+    SphParams sp;
+};
+PassSetup sphere_with_field(const Mat3& grad, double D = 10e-3) {
+    PassSetup s;
+    const double a = 1e-3;
+    s.P = make_particles(make_sphere(D, a, 0.2, Vec3(1, 1, 0)), a, 2700.0, Vec3::Zero());
+    for (std::size_t i = 0; i < s.P.n_real; ++i) s.P.v.set(i, grad * s.P.r.get(i) + Vec3(3, -2, 1));
+    s.sp.kernel = Kernel{KernelKind::CubicSpline, 1.2 * a};
+    CellGrid g;
+    g.build(s.P.r.x, s.P.r.y, s.P.r.z, s.sp.kernel.support());
+    s.nl.build(s.P, g, s.sp.kernel.support());
+    return s;
+}
+}  // namespace
+
+TEST(GradientPass, CorrectedGradientIsExactForLinearFields) {
+    Mat3 grad;
+    grad << 1.0, 2.0, -0.5, 0.3, -1.0, 0.7, 0.0, 0.4, 2.0;
+    PassSetup s = sphere_with_field(grad);
+    gradient_pass(s.P, s.nl, s.sp);
+    double worst = 0.0;
+    for (std::size_t i = 0; i < s.P.n_real; ++i) worst = std::max(worst, (s.P.L.get(i) - grad).norm());
+    EXPECT_LT(worst, 1e-10 * grad.norm());  // every particle, surface included
+}
+
+TEST(GradientPass, UncorrectedGradientIsExactOnlyInTheInterior) {
+    Mat3 grad = Mat3::Identity();
+    PassSetup s = sphere_with_field(grad);
+    s.sp.corrected = false;
+    gradient_pass(s.P, s.nl, s.sp);
+    // Interior particle at the centre of the lattice: within the lattice-sum error (~2 %).
+    std::size_t centre = 0;
+    double best = 1e9;
+    Vec3 c = Vec3::Zero();
+    for (std::size_t i = 0; i < s.P.n_real; ++i) c += s.P.r.get(i);
+    c /= static_cast<double>(s.P.n_real);
+    for (std::size_t i = 0; i < s.P.n_real; ++i)
+        if ((s.P.r.get(i) - c).norm() < best) best = (s.P.r.get(i) - c).norm(), centre = i;
+    EXPECT_NEAR(s.P.L.get(centre).trace(), 3.0, 0.075);
+}
+
+// Deep inside (more than two supports from the surface, so every neighbour has the same C) a uniform stress
+// exerts no force; nearer the surface the corrections of the neighbours differ and it does.
+TEST(ForcePass, UniformStressGivesNoInteriorForce) {
+    PassSetup s = sphere_with_field(Mat3::Zero(), 16e-3);
+    gradient_pass(s.P, s.nl, s.sp);
+    Mat3 sigma;
+    sigma << -1e9, 2e8, 0, 2e8, -1e9, 0, 0, 0, -1e9;
+    for (std::size_t i = 0; i < s.P.n_real; ++i) {
+        s.P.T.set(i, sigma * s.P.corr.get(i));
+        s.P.cs[i] = 5000.0;
+        s.P.de[i] = 0.0;
+    }
+    std::vector<double> mu;
+    force_pass(s.P, s.nl, s.sp, mu);
+    Vec3 c = Vec3::Zero();
+    for (std::size_t i = 0; i < s.P.n_real; ++i) c += s.P.r.get(i);
+    c /= static_cast<double>(s.P.n_real);
+    Vec3 total = Vec3::Zero();
+    for (std::size_t i = 0; i < s.P.n_real; ++i) {
+        total += s.P.mass[i] * s.P.acc.get(i);
+        if ((s.P.r.get(i) - c).norm() < 8e-3 - 2.0 * 2.0 * s.sp.kernel.support()) {
+            EXPECT_LT(s.P.acc.get(i).norm(), 1e-6 * 1e9 / (2700.0 * 1e-3));
+        }
+    }
+    // Net force on the body is zero to round-off (pairwise antisymmetry).
+    EXPECT_LT(total.norm(), 1e-9 * 1e9 * 1e-6);
+}

@@ -1,0 +1,66 @@
+/** @file
+ *  @brief Johnson-Cook flow stress by hand and the radial return. Reference values computed by hand from
+ *  Y = (A + B eps^n)(1 + C ln(rate/eps0))(1 - T*^m) with the DESIGN 5 constants. */
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "physics/strength.hpp"
+
+using namespace fragsph;
+
+namespace {
+YieldModel al_jc() {
+    YieldModel y;
+    y.kind = StrengthKind::JohnsonCook;
+    y.A = 337e6, y.B = 343e6, y.n = 0.41, y.C = 0.01, y.m = 1.0, y.Tm = 875.0, y.T0 = 293.0, y.eps0 = 1.0;
+    return y;
+}
+}  // namespace
+
+TEST(JohnsonCook, ValuesByHand) {
+    const YieldModel y = al_jc();
+    EXPECT_DOUBLE_EQ(y.yield(0.0, 0.0, 293.0), 337e6);
+    // eps = 0.1: 343e6 * 0.1^0.41 = 343e6 * 0.389045 = 133.442e6 -> 470.442 MPa.
+    EXPECT_NEAR(y.yield(0.1, 0.0, 293.0), 337e6 + 343e6 * std::pow(0.1, 0.41), 1.0);
+    EXPECT_NEAR(y.yield(0.1, 0.0, 293.0), 470.44e6, 0.01e6);
+    // rate 1e4/s: factor 1 + 0.01 ln 1e4 = 1.0921034.
+    EXPECT_NEAR(y.yield(0.0, 1e4, 293.0), 337e6 * 1.0921034, 1e3);
+    // T = 584 K: T* = 0.5, factor 0.5.
+    EXPECT_NEAR(y.yield(0.0, 0.0, 584.0), 168.5e6, 1.0);
+    // Rates below eps0 do not soften (log clamped), melt removes strength, below T0 no hardening.
+    EXPECT_DOUBLE_EQ(y.yield(0.0, 0.5, 293.0), 337e6);
+    EXPECT_DOUBLE_EQ(y.yield(0.0, 0.0, 900.0), 0.0);
+    EXPECT_DOUBLE_EQ(y.yield(0.0, 0.0, 250.0), 337e6);
+}
+
+TEST(RadialReturn, ElasticStateIsUnchanged) {
+    const Sym6 S{100e6, -50e6, -50e6, 10e6, 0, 0};
+    const auto r = radial_return(al_jc(), S, 0.0, 27.3e9, 1e-8, 293.0);
+    EXPECT_EQ(r.S, S);
+    EXPECT_EQ(r.deps, 0.0);
+}
+
+TEST(RadialReturn, LandsOnTheRateDependentYieldSurface) {
+    const YieldModel y = al_jc();
+    const double G = 27.3e9, dt = 1e-8;
+    const Sym6 S{800e6, -400e6, -400e6, 150e6, -60e6, 30e6};
+    const double eps_p = 0.05;
+    const auto r = radial_return(y, S, eps_p, G, dt, 350.0);
+    ASSERT_GT(r.deps, 0.0);
+    const double Y = y.yield(eps_p + r.deps, r.deps / dt, 350.0);
+    EXPECT_NEAR(von_mises(r.S), Y, 1e-9 * Y);
+    // Consistency: J_trial - 3 G deps = Y, and the deviator keeps its direction.
+    EXPECT_NEAR(von_mises(S) - 3.0 * G * r.deps, Y, 1e-6 * Y);
+    EXPECT_NEAR(r.S[3] / r.S[0], S[3] / S[0], 1e-12);
+}
+
+TEST(RadialReturn, PerfectPlasticityReturnsToA) {
+    YieldModel y;
+    y.kind = StrengthKind::ElasticPlastic;
+    y.A = 100e6;
+    const Sym6 S{300e6, -150e6, -150e6, 0, 0, 0};
+    const auto r = radial_return(y, S, 0.0, 27.3e9, 1e-8, 293.0);
+    EXPECT_NEAR(von_mises(r.S), 100e6, 1e-3);
+    EXPECT_NEAR(r.deps, (450e6 - 100e6) / (3 * 27.3e9), 1e-15);
+}

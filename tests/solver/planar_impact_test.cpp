@@ -1,0 +1,119 @@
+/** @file
+ *  @brief Planar-impact verification in the uniaxial-strain slab of examples/planar-impact.toml.
+ *  References: Rankine-Hugoniot jump conditions with the linear Us-up fit (p = rho0 Us up, Us = c0 + s up,
+ *  up = V for a symmetric impact), and the longitudinal elastic wave speed c_L = sqrt((K + 4G/3)/rho0) with
+ *  K = rho0 c0^2, the EOS bulk modulus at rest. Tolerance 3 % (issue 2). */
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "solver/initial_state.hpp"
+#include "solver/propagator.hpp"
+#include "support/deck_run.hpp"
+
+using namespace fragsph;
+
+namespace {
+/// Layer-averaged profile of a per-particle quantity against the Lagrangian (initial) x.
+struct Slab {
+    RunConfig cfg;
+    Propagator prop;
+    std::vector<double> X;  // initial x of each particle
+    std::size_t layers;
+
+    explicit Slab(RunConfig c) : cfg(std::move(c)), prop(cfg.prop, make_initial_state(cfg)) {
+        const auto& P = prop.particles();
+        X.assign(P.r.x.begin(), P.r.x.begin() + static_cast<std::ptrdiff_t>(P.n_real));
+        layers = static_cast<std::size_t>(std::lround(cfg.body.length / cfg.body.lattice));
+    }
+    void run_to(double t) {
+        while (prop.time() < t) prop.step();
+    }
+    template <class F>
+    std::vector<double> profile(F&& f) const {
+        std::vector<double> sum(layers, 0.0), cnt(layers, 0.0);
+        const auto& P = prop.particles();
+        for (std::size_t i = 0; i < P.n_real; ++i) {
+            const auto k = static_cast<std::size_t>(X[i] / cfg.body.lattice);
+            sum[k] += f(P, i), cnt[k] += 1.0;
+        }
+        for (std::size_t k = 0; k < layers; ++k) sum[k] /= cnt[k];
+        return sum;
+    }
+    /// Lagrangian position [m] of the outermost crossing of `level` (the front running into the slab).
+    double front(const std::vector<double>& q, double level) const {
+        for (std::size_t k = layers - 1; k > 0; --k)
+            if (q[k - 1] >= level && q[k] < level) {
+                const double a = cfg.body.lattice;
+                return (k - 0.5) * a + a * (q[k - 1] - level) / (q[k - 1] - q[k]);
+            }
+        return 0.0;
+    }
+};
+
+RunConfig slab_config(double V, const std::string& strength) {
+    return test::config_from(
+        test::example_deck("planar-impact.toml"),
+        {"impact.velocity=" + std::to_string(V), "material.strength=" + strength, "output.vtu_every=0"});
+}
+
+double pressure(const Particles& P, std::size_t i) {
+    return P.p[i];
+}
+}  // namespace
+
+class Hugoniot : public ::testing::TestWithParam<double> {};
+
+TEST_P(Hugoniot, ShockPressureAndSpeedMatchTheJumpConditions) {
+    const double V = GetParam();
+    Slab s(slab_config(V, "none"));
+    const Material& m = s.cfg.prop.material;
+    const double Us_ref = m.mg.c0 + m.mg.s * V, p_ref = m.rho0 * Us_ref * V;
+
+    const double t1 = 0.4e-6, t2 = 1.2e-6;
+    s.run_to(t1);
+    const double x1 = s.front(s.profile(pressure), 0.5 * p_ref);
+    const double t1a = s.prop.time();
+    s.run_to(t2);
+    const auto prof = s.profile(pressure);
+    const double x2 = s.front(prof, 0.5 * p_ref);
+    const double Us = (x2 - x1) / (s.prop.time() - t1a);
+
+    // Plateau: away from the wall (wall heating) and from the front.
+    double sum = 0.0;
+    int n = 0;
+    for (std::size_t k = 0; k < s.layers; ++k) {
+        const double Xk = (k + 0.5) * s.cfg.body.lattice;
+        if (Xk > 1e-3 && Xk < x2 - 1e-3) sum += prof[k], ++n;
+    }
+    const double p = sum / n;
+    RecordProperty("Us", std::to_string(Us));
+    RecordProperty("p", std::to_string(p));
+    EXPECT_NEAR(Us / Us_ref, 1.0, 0.03) << "Us = " << Us << " m/s, reference " << Us_ref;
+    EXPECT_NEAR(p / p_ref, 1.0, 0.03) << "p = " << p << " Pa, reference " << p_ref;
+    std::printf(
+        "[hugoniot] V = %.0f m/s: Us = %.1f m/s (ref %.1f, %+.2f %%), p = %.4g GPa (ref %.4g, %+.2f %%)\n", V,
+        Us, Us_ref, 100 * (Us / Us_ref - 1), p * 1e-9, p_ref * 1e-9, 100 * (p / p_ref - 1));
+}
+
+INSTANTIATE_TEST_SUITE_P(PlanarImpact, Hugoniot, ::testing::Values(300.0, 600.0, 1000.0));
+
+TEST(PlanarImpact, ElasticPrecursorTravelsAtTheLongitudinalSpeed) {
+    Slab s(slab_config(200.0, "johnson-cook"));
+    const Material& m = s.cfg.prop.material;
+    const double K = m.rho0 * m.mg.c0 * m.mg.c0, G = m.G;
+    const double cL = std::sqrt((K + 4.0 * G / 3.0) / m.rho0);
+    const double nu = (3 * K - 2 * G) / (2 * (3 * K + G));
+    const double hel = m.yield.A * (1 - nu) / (1 - 2 * nu);  // Hugoniot elastic limit
+    auto sxx = [](const Particles& P, std::size_t i) { return P.p[i] - P.S.c[0][i]; };  // -sigma_xx
+    const double t1 = 0.5e-6, t2 = 1.3e-6;
+    s.run_to(t1);
+    const double x1 = s.front(s.profile(sxx), 0.5 * hel);
+    const double t1a = s.prop.time();
+    s.run_to(t2);
+    const double x2 = s.front(s.profile(sxx), 0.5 * hel);
+    const double c = (x2 - x1) / (s.prop.time() - t1a);
+    EXPECT_NEAR(c / cL, 1.0, 0.03) << "precursor " << c << " m/s, c_L " << cL;
+    std::printf("[precursor] c = %.1f m/s, c_L = %.1f m/s (%+.2f %%), HEL = %.0f MPa\n", c, cL,
+                100 * (c / cL - 1), hel * 1e-6);
+}
