@@ -42,8 +42,10 @@ RunResult run_impact(const RunConfig& cfg, Particles initial, RunObserver& obs) 
     res.total_mass = cat.total_mass;
     double next_census = st.census_every;
     double next_snap = cfg.vtu_every > 0.0 ? 0.0 : INFINITY;
+    double last_snap = -1.0;
     if (cfg.vtu_every > 0.0) {
         obs.on_snapshot(prop, cat.label);
+        last_snap = 0.0;
         next_snap = cfg.vtu_every;
     }
     double settled_since = 0.0;  // time from which the census has been unchanged
@@ -72,6 +74,7 @@ RunResult run_impact(const RunConfig& cfg, Particles initial, RunObserver& obs) 
         }
         if (t >= next_snap) {
             obs.on_snapshot(prop, find_fragments(prop.particles(), d_link).label);
+            last_snap = t;
             next_snap += cfg.vtu_every * std::ceil((t - next_snap) / cfg.vtu_every + 1e-12);
         }
         const auto now = clock::now();
@@ -84,6 +87,7 @@ RunResult run_impact(const RunConfig& cfg, Particles initial, RunObserver& obs) 
         }
     }
     if (res.history.back().t != prop.time()) cat = take_census(prop.time());
+    if (cfg.vtu_every > 0.0 && last_snap < prop.time()) obs.on_snapshot(prop, cat.label);  // the final state
     res.steps = prop.steps();
     res.t_end = prop.time();
     res.catalog = std::move(cat);

@@ -51,10 +51,10 @@ struct Slab {
     }
 };
 
-RunConfig slab_config(double V, const std::string& strength) {
-    return test::config_from(
-        test::example_deck("planar-impact.toml"),
-        {"impact.velocity=" + std::to_string(V), "material.strength=" + strength, "output.vtu_every=0"});
+RunConfig slab_config(double V, const std::string& strength, const std::string& length = "10 mm") {
+    return test::config_from(test::example_deck("planar-impact.toml"),
+                             {"impact.velocity=" + std::to_string(V), "material.strength=" + strength,
+                              "output.vtu_every=0", "body.length=" + length});
 }
 
 double pressure(const Particles& P, std::size_t i) {
@@ -99,14 +99,16 @@ TEST_P(Hugoniot, ShockPressureAndSpeedMatchTheJumpConditions) {
 INSTANTIATE_TEST_SUITE_P(PlanarImpact, Hugoniot, ::testing::Values(300.0, 600.0, 1000.0));
 
 TEST(PlanarImpact, ElasticPrecursorTravelsAtTheLongitudinalSpeed) {
-    Slab s(slab_config(200.0, "johnson-cook"));
+    // 0.1 km/s: the plastic wave (~5.4 km/s) falls ~1 km/s behind the precursor; 16 mm: the precursor's
+    // foot (smeared over ~2 mm) stays clear of the rear surface until after t2.
+    Slab s(slab_config(100.0, "johnson-cook", "16 mm"));
     const Material& m = s.cfg.prop.material;
     const double K = m.rho0 * m.mg.c0 * m.mg.c0, G = m.G;
     const double cL = std::sqrt((K + 4.0 * G / 3.0) / m.rho0);
     const double nu = (3 * K - 2 * G) / (2 * (3 * K + G));
     const double hel = m.yield.A * (1 - nu) / (1 - 2 * nu);  // Hugoniot elastic limit
     auto sxx = [](const Particles& P, std::size_t i) { return P.p[i] - P.S.c[0][i]; };  // -sigma_xx
-    const double t1 = 0.5e-6, t2 = 1.3e-6;
+    const double t1 = 0.8e-6, t2 = 1.8e-6;
     s.run_to(t1);
     const double x1 = s.front(s.profile(sxx), 0.5 * hel);
     const double t1a = s.prop.time();
