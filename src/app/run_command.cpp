@@ -38,6 +38,19 @@ private:
     VtuSeries vtu_;
 };
 
+/// `--set impact.velocity=0.55 km/s` unquoted reaches us as two words: a word without '=' continues the
+/// value of the assignment before it.
+std::vector<std::string> join_set_words(const std::vector<std::string>& words) {
+    std::vector<std::string> out;
+    for (const auto& w : words) {
+        if (w.find('=') == std::string::npos && !out.empty())
+            out.back() += " " + w;
+        else
+            out.push_back(w);
+    }
+    return out;
+}
+
 void print_census(const RunResult& r, const RunConfig& cfg, const std::string& dir) {
     const double ps = static_cast<double>(r.n_particles) * static_cast<double>(r.steps);
     fmt::print("fragsph run: N = {} particles, a = {:.4g} mm, V = {:.4g} km/s\n", r.n_particles,
@@ -68,7 +81,7 @@ int run_command(const RunOptions& opt) {
     try {
         Deck deck = opt.deck_path.empty() ? Deck::from_text(default_deck_text(), "<default deck>")
                                           : Deck::from_file(opt.deck_path);
-        for (const auto& s : opt.sets) deck.set(s);
+        for (const auto& s : join_set_words(opt.sets)) deck.set(s);
         if (!opt.out_dir.empty()) deck.set("output.dir=" + opt.out_dir);
         if (opt.threads >= 0) deck.set(fmt::format("run.threads={}", opt.threads));
         if (opt.quiet) deck.set("output.progress=false");

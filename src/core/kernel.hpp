@@ -1,6 +1,7 @@
 /** @file
  *  @brief SPH smoothing kernels in 3D: cubic B-spline (Monaghan & Lattanzio 1985) and Wendland C2
- *  (Wendland 1995; Dehnen & Aly 2012 normalisation). Both have compact support 2h. */
+ *  (Wendland 1995; Dehnen & Aly 2012 normalisation). Both have compact support 2h. The constants that
+ *  depend on h are computed once, so a pair costs one square root and at most one division. */
 #pragma once
 
 #include <cmath>
@@ -11,50 +12,71 @@ namespace fragsph {
 enum class KernelKind { CubicSpline, WendlandC2 };
 
 /// A kernel of smoothing length h [m]; W in 1/m^3, dW/dr in 1/m^4.
-struct Kernel {
-    KernelKind kind = KernelKind::CubicSpline;
-    double h = 1.0;
+class Kernel {
+public:
+    Kernel() : Kernel(KernelKind::CubicSpline, 1.0) {}
+    Kernel(KernelKind kind, double h) : kind(kind), h(h) {
+        inv_h_ = 1.0 / h;
+        const double h3 = h * h * h;
+        if (kind == KernelKind::CubicSpline) {
+            s3_ = 1.0 / (std::numbers::pi * h3);
+        } else {
+            s3_ = 21.0 / (16.0 * std::numbers::pi * h3);
+        }
+        s4_ = s3_ * inv_h_;
+        s5_ = s4_ * inv_h_;
+    }
+
+    KernelKind kind;
+    double h;  ///< smoothing length [m]
 
     double support() const { return 2.0 * h; }
 
     /// W(r, h).
     double w(double r) const {
-        const double q = r / h;
+        const double q = r * inv_h_;
         if (kind == KernelKind::CubicSpline) {
-            const double sigma = 1.0 / (std::numbers::pi * h * h * h);
-            if (q < 1.0) return sigma * (1.0 - 1.5 * q * q + 0.75 * q * q * q);
-            if (q < 2.0) return sigma * 0.25 * (2.0 - q) * (2.0 - q) * (2.0 - q);
+            if (q < 1.0) return s3_ * (1.0 - 1.5 * q * q + 0.75 * q * q * q);
+            if (q < 2.0) return s3_ * 0.25 * (2.0 - q) * (2.0 - q) * (2.0 - q);
             return 0.0;
         }
         // Wendland C2 with support 2h: u = q/2, W = 21/(16 pi h^3) (1-u)^4 (1+4u).
         const double u = 0.5 * q;
         if (u >= 1.0) return 0.0;
-        const double sigma = 21.0 / (16.0 * std::numbers::pi * h * h * h);
         const double t = 1.0 - u;
-        return sigma * t * t * t * t * (1.0 + 4.0 * u);
+        return s3_ * t * t * t * t * (1.0 + 4.0 * u);
     }
 
     /// dW/dr(r, h); the gradient is (r_vec / r) dW/dr.
     double dwdr(double r) const {
-        const double q = r / h;
+        const double q = r * inv_h_;
         if (kind == KernelKind::CubicSpline) {
-            const double sigma = 1.0 / (std::numbers::pi * h * h * h * h);
-            if (q < 1.0) return sigma * (-3.0 * q + 2.25 * q * q);
-            if (q < 2.0) return sigma * -0.75 * (2.0 - q) * (2.0 - q);
+            if (q < 1.0) return s4_ * (-3.0 * q + 2.25 * q * q);
+            if (q < 2.0) return s4_ * -0.75 * (2.0 - q) * (2.0 - q);
             return 0.0;
         }
         const double u = 0.5 * q;
         if (u >= 1.0) return 0.0;
-        const double sigma = 21.0 / (16.0 * std::numbers::pi * h * h * h * h);
         const double t = 1.0 - u;
-        return sigma * -10.0 * u * t * t * t;  // d/du[(1-u)^4(1+4u)] = -20u(1-u)^3, times du/dr = 1/(2h)
+        return s4_ * -10.0 * u * t * t * t;  // d/du[(1-u)^4(1+4u)] = -20u(1-u)^3, times du/dr = 1/(2h)
     }
 
-    /// dW/dr divided by r, finite at r -> 0 (used as gradient factor: grad W = r_vec * f).
+    /// dW/dr / r, finite at r -> 0 (the gradient factor: grad W = r_vec * f). Zero beyond the support.
     double dwdr_over_r(double r) const {
-        if (r <= 0.0) return 0.0;
-        return dwdr(r) / r;
+        const double q = r * inv_h_;
+        if (kind == KernelKind::CubicSpline) {
+            if (q < 1.0) return s5_ * (-3.0 + 2.25 * q);  // q / r = 1/h
+            if (q < 2.0) return s4_ * -0.75 * (2.0 - q) * (2.0 - q) / r;
+            return 0.0;
+        }
+        const double u = 0.5 * q;
+        if (u >= 1.0) return 0.0;
+        const double t = 1.0 - u;
+        return s5_ * -5.0 * t * t * t;  // u / r = 1/(2h)
     }
+
+private:
+    double inv_h_, s3_, s4_, s5_;  // 1/h and the normalisation over h^3, h^4, h^5
 };
 
 }  // namespace fragsph

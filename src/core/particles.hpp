@@ -78,6 +78,7 @@ struct Particles {
     // --- ghosts ---
     std::vector<uint32_t> ghost_src;  ///< for ghost g: index of its real source (size() - n_real entries)
     std::vector<uint8_t> ghost_flip;  ///< for ghost g: bit k set = mirrored across axis k
+    VecField ghost_offset;            ///< for ghost g: r_g = flip(r_src) + offset [m]
 
     std::size_t size() const { return mass.size(); }
     std::size_t n_ghost() const { return size() - n_real; }

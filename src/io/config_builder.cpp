@@ -118,13 +118,15 @@ RunConfig build_run_config(Deck& d) {
 
     cfg.velocity = d.number("impact.velocity");
     SphParams& sp = pc.sph;
-    sp.kernel.kind = d.text("sph.kernel") == "wendland-c2" ? KernelKind::WendlandC2 : KernelKind::CubicSpline;
-    sp.kernel.h = d.number("sph.h_factor") * a;
+    sp.kernel =
+        Kernel(d.text("sph.kernel") == "wendland-c2" ? KernelKind::WendlandC2 : KernelKind::CubicSpline,
+               d.number("sph.h_factor") * a);
     sp.corrected = d.boolean("sph.gradient_correction");
     sp.av_alpha = d.number("sph.av_alpha");
     sp.av_beta = d.number("sph.av_beta");
     sp.av_eta = d.number("sph.av_eta");
     pc.cfl = d.number("sph.cfl");
+    sp.skin = d.number("sph.skin");
     cfg.link = d.number("fragments.link");
 
     // Time scales of the run: the body's transit time along x at the bulk sound speed.

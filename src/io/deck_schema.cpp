@@ -74,6 +74,8 @@ const std::vector<KeySpec> kSchema = {
      "cubic-spline|wendland-c2", "smoothing kernel (support 2h)"},
     {"sph", "h_factor", K::Quantity, Dim::None, "1.2", 0.8, 3.0, false, false, "", "smoothing length h / a"},
     {"sph", "cfl", K::Quantity, Dim::None, "0.3", 0, 1, true, false, "", "Courant number"},
+    {"sph", "skin", K::Quantity, Dim::None, "0.1", 0, 1, false, false, "",
+     "neighbour-list skin as a fraction of the support 2h (lists rebuilt when particles may cross it)"},
     {"sph", "av_alpha", K::Quantity, Dim::None, "1.0", 0, 10, false, false, "", "artificial viscosity alpha"},
     {"sph", "av_beta", K::Quantity, Dim::None, "2.0", 0, 20, false, false, "", "artificial viscosity beta"},
     {"sph", "av_eta", K::Quantity, Dim::None, "0.1", 0, 1, true, false, "",

@@ -10,21 +10,32 @@ namespace fragsph {
 namespace {
 
 /// Pass 1 for particle i.
-inline void gradient_kernel(Particles& P, const NeighborList& nl, const SphParams& sp, std::size_t i) {
-    const double xi = P.r.x[i], yi = P.r.y[i], zi = P.r.z[i];
-    const double vxi = P.v.x[i], vyi = P.v.y[i], vzi = P.v.z[i];
-    Mat3 B = Mat3::Zero(), A = Mat3::Zero();
+inline void gradient_kernel(Particles& P, const NeighborList& nl, const SphParams& sp, PassWorkspace& ws,
+                            std::size_t i) {
+    const double support2 = sp.kernel.support() * sp.kernel.support();
+    const GradientNode* nodes = ws.grad.data();
+    const GradientNode& me = nodes[i];
+    double b[9] = {0, 0, 0, 0, 0, 0, 0, 0, 0}, a[9] = {0, 0, 0, 0, 0, 0, 0, 0, 0};
     for (std::uint32_t s = nl.offset[i]; s < nl.offset[i + 1]; ++s) {
-        const std::uint32_t j = nl.index[s];
-        const double dx = xi - P.r.x[j], dy = yi - P.r.y[j], dz = zi - P.r.z[j];
-        const double r = std::sqrt(dx * dx + dy * dy + dz * dz);
-        const double f = P.mass[j] / P.rho[j] * sp.kernel.dwdr_over_r(r);  // V_j dW/dr / r
-        const Vec3 gw(dx * f, dy * f, dz * f);                             // V_j grad_i W_ij
-        const Vec3 dr(-dx, -dy, -dz);
-        const Vec3 dv(P.v.x[j] - vxi, P.v.y[j] - vyi, P.v.z[j] - vzi);
-        B.noalias() += dr * gw.transpose();
-        A.noalias() += dv * gw.transpose();
+        const GradientNode& nb = nodes[nl.index[s]];
+        const double dx = me.x - nb.x, dy = me.y - nb.y, dz = me.z - nb.z;
+        const double r2 = dx * dx + dy * dy + dz * dz;
+        double f = 0.0;
+        if (r2 < support2) f = sp.kernel.dwdr_over_r(std::sqrt(r2));  // lists carry a skin beyond the support
+        ws.pair_f[s] = f;
+        const double fv = nb.vol * f;
+        const double gx = dx * fv, gy = dy * fv, gz = dz * fv;  // V_j grad_i W_ij
+        const double dvx = nb.vx - me.vx, dvy = nb.vy - me.vy, dvz = nb.vz - me.vz;
+        // B += (r_j - r_i) (x) g,  A += (v_j - v_i) (x) g
+        b[0] -= dx * gx, b[1] -= dx * gy, b[2] -= dx * gz;
+        b[3] -= dy * gx, b[4] -= dy * gy, b[5] -= dy * gz;
+        b[6] -= dz * gx, b[7] -= dz * gy, b[8] -= dz * gz;
+        a[0] += dvx * gx, a[1] += dvx * gy, a[2] += dvx * gz;
+        a[3] += dvy * gx, a[4] += dvy * gy, a[5] += dvy * gz;
+        a[6] += dvz * gx, a[7] += dvz * gy, a[8] += dvz * gz;
     }
+    const Mat3 B = Eigen::Map<const Eigen::Matrix<double, 3, 3, Eigen::RowMajor>>(b);
+    const Mat3 A = Eigen::Map<const Eigen::Matrix<double, 3, 3, Eigen::RowMajor>>(a);
     Mat3 C = Mat3::Identity();
     if (sp.corrected) {
         const double fill = B.trace() / 3.0;
@@ -36,57 +47,83 @@ inline void gradient_kernel(Particles& P, const NeighborList& nl, const SphParam
 }
 
 /// Pass 2 for particle i; returns max |mu_ij|.
-inline double force_kernel(Particles& P, const NeighborList& nl, const SphParams& sp, std::size_t i) {
-    const double xi = P.r.x[i], yi = P.r.y[i], zi = P.r.z[i];
-    const double vxi = P.v.x[i], vyi = P.v.y[i], vzi = P.v.z[i];
-    const double rhoi = P.rho[i], ci = P.cs[i];
+inline double force_kernel(Particles& P, const NeighborList& nl, const SphParams& sp, const PassWorkspace& ws,
+                           std::size_t i) {
+    const ForceNode* nodes = ws.force.data();
+    const ForceNode& me = nodes[i];
     const double h = sp.kernel.h, eta2 = sp.av_eta * sp.av_eta * h * h;
-    Mat3 Ti;
-    for (int c = 0; c < 9; ++c) Ti(c / 3, c % 3) = P.T.c[c][i];
-    Vec3 fs = Vec3::Zero();  // sum_j V_j (T_i + T_j) grad W
-    Vec3 fv = Vec3::Zero();  // sum_j m_j Pi_ij grad W
+    const double alpha = sp.av_alpha, beta = sp.av_beta;
+    double fsx = 0.0, fsy = 0.0, fsz = 0.0;  // sum_j V_j (T_i + T_j) grad W
+    double fvx = 0.0, fvy = 0.0, fvz = 0.0;  // sum_j m_j Pi_ij grad W
     double heat = 0.0, mu_max = 0.0;
     for (std::uint32_t s = nl.offset[i]; s < nl.offset[i + 1]; ++s) {
-        const std::uint32_t j = nl.index[s];
-        const double dx = xi - P.r.x[j], dy = yi - P.r.y[j], dz = zi - P.r.z[j];
-        const double r2 = dx * dx + dy * dy + dz * dz;
-        const double r = std::sqrt(r2);
-        const double f = sp.kernel.dwdr_over_r(r);
-        const Vec3 gw(dx * f, dy * f, dz * f);
-        Mat3 Tij = Ti;
-        for (int c = 0; c < 9; ++c) Tij(c / 3, c % 3) += P.T.c[c][j];
-        fs.noalias() += (P.mass[j] / P.rho[j]) * (Tij * gw);
+        const double f = ws.pair_f[s];
+        if (f == 0.0) continue;
+        const ForceNode& nb = nodes[nl.index[s]];
+        const double dx = me.x - nb.x, dy = me.y - nb.y, dz = me.z - nb.z;
+        const double gx = dx * f, gy = dy * f, gz = dz * f;
+        const double* Ti = me.T;
+        const double* Tj = nb.T;
+        const double v = nb.vol;
+        fsx += v * ((Ti[0] + Tj[0]) * gx + (Ti[1] + Tj[1]) * gy + (Ti[2] + Tj[2]) * gz);
+        fsy += v * ((Ti[3] + Tj[3]) * gx + (Ti[4] + Tj[4]) * gy + (Ti[5] + Tj[5]) * gz);
+        fsz += v * ((Ti[6] + Tj[6]) * gx + (Ti[7] + Tj[7]) * gy + (Ti[8] + Tj[8]) * gz);
 
-        const double dvx = vxi - P.v.x[j], dvy = vyi - P.v.y[j], dvz = vzi - P.v.z[j];
+        const double dvx = me.vx - nb.vx, dvy = me.vy - nb.vy, dvz = me.vz - nb.vz;
         const double vr = dvx * dx + dvy * dy + dvz * dz;
         if (vr < 0.0) {
+            const double r2 = dx * dx + dy * dy + dz * dz;
             const double mu = h * vr / (r2 + eta2);
-            const double cbar = 0.5 * (ci + P.cs[j]), rhobar = 0.5 * (rhoi + P.rho[j]);
-            const double Pi = (-sp.av_alpha * cbar * mu + sp.av_beta * mu * mu) / rhobar;
-            fv.noalias() += (P.mass[j] * Pi) * gw;
-            heat += 0.5 * P.mass[j] * Pi * (dvx * gw.x() + dvy * gw.y() + dvz * gw.z());
+            const double cbar = 0.5 * (me.cs + nb.cs), rhobar = 0.5 * (me.rho + nb.rho);
+            const double mPi = nb.mass * (-alpha * cbar * mu + beta * mu * mu) / rhobar;
+            fvx += mPi * gx, fvy += mPi * gy, fvz += mPi * gz;
+            heat += 0.5 * mPi * (dvx * gx + dvy * gy + dvz * gz);
             mu_max = std::max(mu_max, -mu);
         }
     }
-    const Vec3 a = fs / rhoi - fv;
-    P.acc.set(i, a);
+    const double inv_rho = 1.0 / me.rho;
+    P.acc.x[i] = fsx * inv_rho - fvx;
+    P.acc.y[i] = fsy * inv_rho - fvy;
+    P.acc.z[i] = fsz * inv_rho - fvz;
     P.de[i] += heat;
     return mu_max;
 }
 
 }  // namespace
 
-void gradient_pass(Particles& P, const NeighborList& nl, const SphParams& sp) {
-    const std::size_t n = P.n_real;
-#pragma omp parallel for schedule(static)
-    for (std::size_t i = 0; i < n; ++i) gradient_kernel(P, nl, sp, i);
+void gradient_pass(Particles& P, const NeighborList& nl, const SphParams& sp, PassWorkspace& ws) {
+    const std::size_t n = P.n_real, nt = P.size();
+    ws.grad.resize(nt);
+    ws.pair_f.resize(nl.index.size());
+#pragma omp parallel
+    {
+#pragma omp for schedule(static)
+        for (std::size_t j = 0; j < nt; ++j)
+            ws.grad[j] = {P.r.x[j], P.r.y[j], P.r.z[j], P.v.x[j], P.v.y[j], P.v.z[j], P.mass[j] / P.rho[j],
+                          0.0};
+#pragma omp for schedule(static)
+        for (std::size_t i = 0; i < n; ++i) gradient_kernel(P, nl, sp, ws, i);
+    }
 }
 
-void force_pass(Particles& P, const NeighborList& nl, const SphParams& sp, std::vector<double>& mu_max) {
-    const std::size_t n = P.n_real;
+void force_pass(Particles& P, const NeighborList& nl, const SphParams& sp, PassWorkspace& ws,
+                std::vector<double>& mu_max) {
+    const std::size_t n = P.n_real, nt = P.size();
+    ws.force.resize(nt);
     mu_max.resize(n);
-#pragma omp parallel for schedule(static)
-    for (std::size_t i = 0; i < n; ++i) mu_max[i] = force_kernel(P, nl, sp, i);
+#pragma omp parallel
+    {
+#pragma omp for schedule(static)
+        for (std::size_t j = 0; j < nt; ++j) {
+            ForceNode& fn = ws.force[j];
+            fn.x = P.r.x[j], fn.y = P.r.y[j], fn.z = P.r.z[j];
+            fn.vx = P.v.x[j], fn.vy = P.v.y[j], fn.vz = P.v.z[j];
+            fn.vol = ws.grad[j].vol, fn.mass = P.mass[j], fn.rho = P.rho[j], fn.cs = P.cs[j];
+            for (int c = 0; c < 9; ++c) fn.T[c] = P.T.c[c][j];
+        }
+#pragma omp for schedule(static)
+        for (std::size_t i = 0; i < n; ++i) mu_max[i] = force_kernel(P, nl, sp, ws, i);
+    }
 }
 
 }  // namespace fragsph

@@ -10,7 +10,11 @@
  * corrected gradients, angular momentum exactly; the artificial viscosity Pi_ij (Monaghan & Gingold 1983)
  * acts along r_ij with the plain kernel gradient, so it is central too. Its heating 1/2 sum_j m_j Pi_ij v_ij
  * . grad_i W_ij is added to de/dt, so that with de/dt = sigma : L / rho the semi-discrete total energy is
- * conserved. */
+ * conserved.
+ *
+ *  Each pass first packs what a neighbour contributes into one contiguous record per particle (one or two
+ *  cache lines per neighbour instead of one per field), and pass 2 reuses the kernel factor dW/dr / r of
+ *  every pair computed in pass 1. */
 #pragma once
 
 #include <vector>
@@ -26,6 +30,7 @@ struct SphParams {
     bool corrected = true;  ///< kernel-gradient correction on/off (off: C = I)
     double av_alpha = 1.0;  ///< linear viscosity coefficient [-]
     double av_beta = 2.0;   ///< quadratic viscosity coefficient [-]
+    double skin = 0.1;      ///< neighbour-list skin as a fraction of the support 2h [-]
     double av_eta = 0.1;    ///< eta/h in mu_ij = h v_ij.r_ij / (r_ij^2 + eta^2) [-]
     /// The correction is dropped (C = I) where B is near-singular: det(B) / (tr(B)/3)^3 below min_isotropy
     /// (neighbours on a line or in a plane), or tr(B)/3 below min_fill (a nearly empty neighbourhood).
@@ -33,11 +38,32 @@ struct SphParams {
     double min_fill = 0.1;
 };
 
-/// Pass 1: fills P.corr and P.L of the real particles.
-void gradient_pass(Particles& P, const NeighborList& nl, const SphParams& sp);
+/// What a neighbour contributes to pass 1: position [m], velocity [m/s], volume m/rho [m^3].
+struct GradientNode {
+    double x, y, z, vx, vy, vz, vol, pad;
+};
+
+/// What a neighbour contributes to pass 2: position, velocity, volume, mass [kg], density, sound speed,
+/// T = sigma C [Pa] (row-major).
+struct ForceNode {
+    double x, y, z, vx, vy, vz, vol, mass, rho, cs;
+    double T[9];
+};
+
+/// Scratch of the passes, kept between steps so that nothing is allocated once warm.
+struct PassWorkspace {
+    std::vector<GradientNode> grad;
+    std::vector<ForceNode> force;
+    std::vector<double> pair_f;  ///< dW/dr / r of every listed pair (0 beyond the support) [1/m^5]
+};
+
+/// Pass 1: fills P.corr and P.L of the real particles, and ws.pair_f.
+void gradient_pass(Particles& P, const NeighborList& nl, const SphParams& sp, PassWorkspace& ws);
 
 /// Pass 2: fills P.acc and adds the viscous heating to P.de of the real particles; mu_max[i] receives
-/// max_j |mu_ij| [m/s] for the viscous time-step limit. Reads P.T, P.cs, P.rho, P.v of reals and ghosts.
-void force_pass(Particles& P, const NeighborList& nl, const SphParams& sp, std::vector<double>& mu_max);
+/// max_j |mu_ij| [m/s] for the viscous time-step limit. Reads P.T, P.cs, P.rho, P.v of reals and ghosts and
+/// ws.pair_f from pass 1 on the same positions.
+void force_pass(Particles& P, const NeighborList& nl, const SphParams& sp, PassWorkspace& ws,
+                std::vector<double>& mu_max);
 
 }  // namespace fragsph

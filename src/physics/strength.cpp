@@ -13,24 +13,44 @@ ReturnResult radial_return(const YieldModel& ym, const Sym6& S_trial, double eps
         out.S = {0, 0, 0, 0, 0, 0};
         return out;
     }
-    const double J = von_mises(S_trial);
+    const double J2x3 = 1.5 * ddot_self(S_trial);
+    // Cheap exits before the flow stress: zero deviator, or below the constant yield of elastic-plastic.
+    if (ym.kind == StrengthKind::ElasticPlastic ? J2x3 <= ym.A * ym.A : J2x3 <= 0.0) return out;
+    const double J = std::sqrt(J2x3);
     if (J <= ym.yield(eps_p, 0.0, T)) return out;  // elastic: rate-free yield is the lower bound
 
-    // g(d) = J - 3 G d - Y(eps_p + d, d/dt, T) is decreasing, g(0) > 0, g(J/3G) <= 0.
-    auto g = [&](double d) { return J - 3.0 * G * d - ym.yield(eps_p + d, d / dt, T); };
+    if (ym.kind == StrengthKind::ElasticPlastic) {
+        out.deps = (J - ym.A) / (3.0 * G);  // constant flow stress: closed form
+        for (auto& c : out.S) c *= ym.A / J;
+        return out;
+    }
+    // g(d) = J - 3 G d - Y(eps_p + d, d/dt, T) is decreasing, g(0) > 0, g(J/3G) <= 0: Newton with the
+    // analytic slope, kept inside the bracket [lo, hi] (bisection where a step would leave it).
+    const double ts = (T - ym.T0) / (ym.Tm - ym.T0);
+    const double theta = ts <= 0.0 ? 1.0 : (ts >= 1.0 ? 0.0 : 1.0 - (ym.m == 1.0 ? ts : std::pow(ts, ym.m)));
+    const double rate0 = ym.eps0 * dt;  // d above this is a plastic rate above eps0
+    auto g_and_slope = [&](double d, double& slope) {
+        const double ep = eps_p + d;
+        const double pw = ep > 0.0 ? std::pow(ep, ym.n) : 0.0;
+        const double H = ym.A + ym.B * pw, dH = ep > 0.0 ? ym.B * ym.n * pw / ep : 0.0;
+        double R = 1.0, dR = 0.0;
+        if (d > rate0) R = 1.0 + ym.C * std::log(d / rate0), dR = ym.C / d;
+        slope = -3.0 * G - theta * (dH * R + H * dR);
+        return J - 3.0 * G * d - theta * H * R;
+    };
     double lo = 0.0, hi = J / (3.0 * G);
-    double d = hi * 0.5;
-    for (int it = 0; it < 100; ++it) {
-        const double gd = g(d);
+    double d = (J - ym.yield(eps_p, 0.0, T)) / (3.0 * G);  // the rate-free, hardening-free estimate
+    for (int it = 0; it < 60; ++it) {
+        double slope = 0.0;
+        const double gd = g_and_slope(d, slope);
         if (gd > 0.0)
             lo = d;
         else
             hi = d;
-        if (std::abs(gd) <= 1e-13 * J || hi - lo <= 1e-16 * (J / (3.0 * G))) break;
-        const double step = 1e-7 * std::max(d, 1e-12);
-        const double slope = (g(d + step) - gd) / step;
-        double next = slope < 0.0 ? d - gd / slope : 0.5 * (lo + hi);
+        if (std::abs(gd) <= 1e-12 * J) break;
+        double next = d - gd / slope;
         if (!(next > lo && next < hi)) next = 0.5 * (lo + hi);
+        if (hi - lo <= 1e-15 * hi) break;
         d = next;
     }
     const double scale = std::max(J - 3.0 * G * d, 0.0) / J;

@@ -26,7 +26,7 @@ struct YieldModel {
         const double x = rate / eps0;
         const double rf = x > 1.0 ? 1.0 + C * std::log(x) : 1.0;
         const double ts = (T - T0) / (Tm - T0);
-        const double tf = ts <= 0.0 ? 1.0 : (ts >= 1.0 ? 0.0 : 1.0 - std::pow(ts, m));
+        const double tf = ts <= 0.0 ? 1.0 : (ts >= 1.0 ? 0.0 : 1.0 - (m == 1.0 ? ts : std::pow(ts, m)));
         return hard * rf * tf;
     }
 };

@@ -35,24 +35,40 @@ void build_ghosts(Particles& P, const std::vector<SymmetryPlane>& planes, double
     P.resize(n + count);
     P.ghost_src.resize(count);
     P.ghost_flip.resize(count);
+    P.ghost_offset.resize(count);
     std::size_t g = n;
     for (std::size_t i = 0; i < n; ++i) {
         const std::size_t k = near_planes(i);
         for (unsigned subset = 1; subset < (1u << k); ++subset) {
-            Vec3 r = P.r.get(i);
+            Vec3 r = P.r.get(i), offset = Vec3::Zero();
             unsigned flip = 0;
             for (std::size_t b = 0; b < k; ++b) {
                 if (!((subset >> b) & 1u)) continue;
                 const SymmetryPlane& pl = planes[near[b]];
                 r[pl.axis] = 2.0 * pl.position - r[pl.axis];
+                offset[pl.axis] = 2.0 * pl.position;
                 flip ^= 1u << pl.axis;
             }
             P.r.set(g, r);
+            P.ghost_offset.set(g - n, offset);
             copy_ghost_state(P, g, i, flip);
             P.ghost_src[g - n] = static_cast<std::uint32_t>(i);
             P.ghost_flip[g - n] = static_cast<std::uint8_t>(flip);
             ++g;
         }
+    }
+}
+
+void update_ghosts(Particles& P) {
+    const std::size_t n = P.n_real, ng = P.n_ghost();
+#pragma omp parallel for schedule(static)
+    for (std::size_t k = 0; k < ng; ++k) {
+        const std::size_t g = n + k, s = P.ghost_src[k];
+        const unsigned flip = P.ghost_flip[k];
+        P.r.x[g] = flip_sign(flip, 0) * P.r.x[s] + P.ghost_offset.x[k];
+        P.r.y[g] = flip_sign(flip, 1) * P.r.y[s] + P.ghost_offset.y[k];
+        P.r.z[g] = flip_sign(flip, 2) * P.r.z[s] + P.ghost_offset.z[k];
+        copy_ghost_state(P, g, s, flip);
     }
 }
 

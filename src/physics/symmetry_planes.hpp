@@ -20,6 +20,10 @@ struct SymmetryPlane {
 /// position, velocity, mass and density (mirrored). Deterministic: ghosts appear in source order.
 void build_ghosts(Particles& P, const std::vector<SymmetryPlane>& planes, double reach);
 
+/// Moves the existing ghosts with their sources (position, velocity, mass, density, energy), keeping the
+/// ghost set: valid while no particle has moved more than the reach margin since build_ghosts.
+void update_ghosts(Particles& P);
+
 /// Copies to every ghost the fields the force pass reads after the material update (T = sigma C, sound
 /// speed, pressure, failure flag), mirrored.
 void sync_ghosts(Particles& P);

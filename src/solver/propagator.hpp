@@ -47,6 +47,7 @@ public:
     const NeighborList& neighbors() const { return nl_; }
     const PropagatorConfig& config() const { return cfg_; }
     const Timers& timers() const { return timers_; }
+    long list_rebuilds() const { return rebuilds_; }
 
     double kinetic_energy() const;   ///< [J] of the real particles
     double internal_energy() const;  ///< [J] of the real particles
@@ -55,6 +56,8 @@ public:
 
 private:
     void evaluate();
+    bool lists_stale() const;  ///< true once particles may have crossed the skin since the last build
+    void rebuild_lists();
     void save_step_start();
     void predict(double dt);
     void correct(double dt);
@@ -66,6 +69,10 @@ private:
     CellGrid grid_;
     NeighborList nl_;
     std::vector<double> mu_max_;
+    PassWorkspace ws_;
+    VecField r_build_;  // real positions at the last list build
+    bool built_ = false;
+    long rebuilds_ = 0;
     Timers timers_;
     double t_ = 0.0, dt_ = 0.0;
     long steps_ = 0;

@@ -36,4 +36,7 @@ expect 2 "unknown key" -- "$bin" run --set "impact.speed=1" --out "$d/o"
 "$bin" --version | grep -q fragsph || { echo "FAIL: --version"; fail=1; }
 "$bin" deck > "$d/deck.toml" && "$bin" run "$d/deck.toml" --set run.max_steps=2 -q --out "$d/o" > /dev/null \
   || { echo "FAIL: the printed deck does not run"; fail=1; }
+# The spelling, unquoted: the shell splits the value into two words.
+"$bin" run --set impact.velocity=0.55 km/s --set run.max_steps=1 -q --out "$d/o" > /dev/null \
+  && grep -q "^velocity = 550" "$d/o/resolved.toml" || { echo "FAIL: unquoted --set value with a unit"; fail=1; }
 exit $fail

@@ -16,6 +16,7 @@ struct PassSetup {
     Particles P;
     NeighborList nl;
     SphParams sp;
+    PassWorkspace ws;
 };
 PassSetup sphere_with_field(const Mat3& grad, double D = 10e-3) {
     PassSetup s;
@@ -34,7 +35,7 @@ TEST(GradientPass, CorrectedGradientIsExactForLinearFields) {
     Mat3 grad;
     grad << 1.0, 2.0, -0.5, 0.3, -1.0, 0.7, 0.0, 0.4, 2.0;
     PassSetup s = sphere_with_field(grad);
-    gradient_pass(s.P, s.nl, s.sp);
+    gradient_pass(s.P, s.nl, s.sp, s.ws);
     double worst = 0.0;
     for (std::size_t i = 0; i < s.P.n_real; ++i) worst = std::max(worst, (s.P.L.get(i) - grad).norm());
     EXPECT_LT(worst, 1e-10 * grad.norm());  // every particle, surface included
@@ -44,7 +45,7 @@ TEST(GradientPass, UncorrectedGradientIsExactOnlyInTheInterior) {
     Mat3 grad = Mat3::Identity();
     PassSetup s = sphere_with_field(grad);
     s.sp.corrected = false;
-    gradient_pass(s.P, s.nl, s.sp);
+    gradient_pass(s.P, s.nl, s.sp, s.ws);
     // Interior particle at the centre of the lattice: within the lattice-sum error (~2 %).
     std::size_t centre = 0;
     double best = 1e9;
@@ -60,7 +61,7 @@ TEST(GradientPass, UncorrectedGradientIsExactOnlyInTheInterior) {
 // exerts no force; nearer the surface the corrections of the neighbours differ and it does.
 TEST(ForcePass, UniformStressGivesNoInteriorForce) {
     PassSetup s = sphere_with_field(Mat3::Zero(), 16e-3);
-    gradient_pass(s.P, s.nl, s.sp);
+    gradient_pass(s.P, s.nl, s.sp, s.ws);
     Mat3 sigma;
     sigma << -1e9, 2e8, 0, 2e8, -1e9, 0, 0, 0, -1e9;
     for (std::size_t i = 0; i < s.P.n_real; ++i) {
@@ -69,7 +70,7 @@ TEST(ForcePass, UniformStressGivesNoInteriorForce) {
         s.P.de[i] = 0.0;
     }
     std::vector<double> mu;
-    force_pass(s.P, s.nl, s.sp, mu);
+    force_pass(s.P, s.nl, s.sp, s.ws, mu);
     Vec3 c = Vec3::Zero();
     for (std::size_t i = 0; i < s.P.n_real; ++i) c += s.P.r.get(i);
     c /= static_cast<double>(s.P.n_real);
