@@ -17,6 +17,10 @@ ReturnResult radial_return(const YieldModel& ym, const Sym6& S_trial, double eps
     // Cheap exits before the flow stress: zero deviator, or below the constant yield of elastic-plastic.
     if (ym.kind == StrengthKind::ElasticPlastic ? J2x3 <= ym.A * ym.A : J2x3 <= 0.0) return out;
     const double J = std::sqrt(J2x3);
+    // Lower bound of the flow stress without a pow: hardening and rate terms only raise it above A theta.
+    const double ts = (T - ym.T0) / (ym.Tm - ym.T0);
+    const double theta = ts <= 0.0 ? 1.0 : (ts >= 1.0 ? 0.0 : 1.0 - (ym.m == 1.0 ? ts : std::pow(ts, ym.m)));
+    if (J <= ym.A * theta) return out;
     if (J <= ym.yield(eps_p, 0.0, T)) return out;  // elastic: rate-free yield is the lower bound
 
     if (ym.kind == StrengthKind::ElasticPlastic) {
@@ -26,8 +30,6 @@ ReturnResult radial_return(const YieldModel& ym, const Sym6& S_trial, double eps
     }
     // g(d) = J - 3 G d - Y(eps_p + d, d/dt, T) is decreasing, g(0) > 0, g(J/3G) <= 0: Newton with the
     // analytic slope, kept inside the bracket [lo, hi] (bisection where a step would leave it).
-    const double ts = (T - ym.T0) / (ym.Tm - ym.T0);
-    const double theta = ts <= 0.0 ? 1.0 : (ts >= 1.0 ? 0.0 : 1.0 - (ym.m == 1.0 ? ts : std::pow(ts, ym.m)));
     const double rate0 = ym.eps0 * dt;  // d above this is a plastic rate above eps0
     auto g_and_slope = [&](double d, double& slope) {
         const double ep = eps_p + d;
