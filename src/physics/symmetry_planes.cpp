@@ -59,25 +59,28 @@ void build_ghosts(Particles& P, const std::vector<SymmetryPlane>& planes, double
     }
 }
 
-void update_ghosts(Particles& P) {
+namespace {
+/// Calls f(k, g, s, flip) for ghost number k at index g with source s, in parallel.
+template <class F>
+void for_each_ghost(Particles& P, F&& f) {
     const std::size_t n = P.n_real, ng = P.n_ghost();
 #pragma omp parallel for schedule(static)
-    for (std::size_t k = 0; k < ng; ++k) {
-        const std::size_t g = n + k, s = P.ghost_src[k];
-        const unsigned flip = P.ghost_flip[k];
+    for (std::size_t k = 0; k < ng; ++k)
+        f(k, n + k, static_cast<std::size_t>(P.ghost_src[k]), P.ghost_flip[k]);
+}
+}  // namespace
+
+void update_ghosts(Particles& P) {
+    for_each_ghost(P, [&](std::size_t k, std::size_t g, std::size_t s, unsigned flip) {
         P.r.x[g] = flip_sign(flip, 0) * P.r.x[s] + P.ghost_offset.x[k];
         P.r.y[g] = flip_sign(flip, 1) * P.r.y[s] + P.ghost_offset.y[k];
         P.r.z[g] = flip_sign(flip, 2) * P.r.z[s] + P.ghost_offset.z[k];
         copy_ghost_state(P, g, s, flip);
-    }
+    });
 }
 
 void sync_ghosts(Particles& P) {
-    const std::size_t n = P.n_real, ng = P.n_ghost();
-#pragma omp parallel for schedule(static)
-    for (std::size_t k = 0; k < ng; ++k) {
-        const std::size_t g = n + k, s = P.ghost_src[k];
-        const unsigned flip = P.ghost_flip[k];
+    for_each_ghost(P, [&](std::size_t, std::size_t g, std::size_t s, unsigned flip) {
         for (int c = 0; c < 9; ++c) {
             const double sign = flip_sign(flip, c / 3) * flip_sign(flip, c % 3);
             P.T.c[c][g] = sign * P.T.c[c][s];
@@ -85,7 +88,7 @@ void sync_ghosts(Particles& P) {
         P.cs[g] = P.cs[s];
         P.p[g] = P.p[s];
         P.failed[g] = P.failed[s];
-    }
+    });
 }
 
 }  // namespace fragsph
