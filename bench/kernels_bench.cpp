@@ -1,0 +1,107 @@
+/** @file
+ *  @brief Per-particle cost of each step phase on the paper's N = 17269 sphere, 200 steps into the impact
+ *  (plastic zone, failed particles and ghosts present). Each benchmark reports time per particle
+ *  ("per_particle" counter, inverted rate). Run: build/bench/kernels_bench [--benchmark_filter=...]. */
+#include <benchmark/benchmark.h>
+
+#include "analysis/fragments.hpp"
+#include "core/cell_grid.hpp"
+#include "core/neighbor_list.hpp"
+#include "io/config_builder.hpp"
+#include "io/deck.hpp"
+#include "io/deck_schema.hpp"
+#include "physics/constitutive.hpp"
+#include "physics/fracture.hpp"
+#include "physics/sph_passes.hpp"
+#include "physics/strength.hpp"
+#include "solver/initial_state.hpp"
+#include "solver/propagator.hpp"
+
+using namespace fragsph;
+
+namespace {
+/// The shared state: a propagator 200 steps into the N = 17269 impact at 0.6 km/s.
+struct State {
+    RunConfig cfg;
+    Propagator prop;
+    State() : cfg(make_cfg()), prop(cfg.prop, make_initial_state(cfg)) {
+        for (int s = 0; s < 200; ++s) prop.step();
+    }
+    static RunConfig make_cfg() {
+        Deck d = Deck::from_text(default_deck_text(), "bench");
+        d.set("body.diameter=6.35 mm");
+        d.resolve();
+        return build_run_config(d);
+    }
+};
+State& state() {
+    static State s;
+    return s;
+}
+void per_particle(benchmark::State& st, std::size_t n) {
+    st.counters["per_particle"] = benchmark::Counter(
+        static_cast<double>(n), benchmark::Counter::kIsIterationInvariantRate | benchmark::Counter::kInvert);
+}
+}  // namespace
+
+static void BM_NeighborSearch(benchmark::State& st) {
+    State& s = state();
+    const Particles& P = s.prop.particles();
+    const double reach = (1.0 + s.cfg.prop.sph.skin) * s.cfg.prop.sph.kernel.support();
+    CellGrid grid;
+    NeighborList nl;
+    for (auto _ : st) {
+        grid.build(P.r.x, P.r.y, P.r.z, reach);
+        nl.build(P, grid, reach);
+        benchmark::DoNotOptimize(nl.index.data());
+    }
+    per_particle(st, P.n_real);
+}
+BENCHMARK(BM_NeighborSearch)->Unit(benchmark::kMillisecond);
+
+static void BM_GradientPass(benchmark::State& st) {
+    State& s = state();
+    Particles P = s.prop.particles();
+    PassWorkspace ws;
+    for (auto _ : st) gradient_pass(P, s.prop.neighbors(), s.cfg.prop.sph, ws);
+    per_particle(st, P.n_real);
+}
+BENCHMARK(BM_GradientPass)->Unit(benchmark::kMillisecond);
+
+static void BM_ForcePass(benchmark::State& st) {
+    State& s = state();
+    Particles P = s.prop.particles();
+    PassWorkspace ws;
+    gradient_pass(P, s.prop.neighbors(), s.cfg.prop.sph, ws);
+    std::vector<double> mu;
+    for (auto _ : st) force_pass(P, s.prop.neighbors(), s.cfg.prop.sph, ws, mu);
+    per_particle(st, P.n_real);
+}
+BENCHMARK(BM_ForcePass)->Unit(benchmark::kMillisecond);
+
+static void BM_ConstitutiveAndFracture(benchmark::State& st) {
+    State& s = state();
+    Particles P = s.prop.particles();
+    const Material& m = s.cfg.prop.material;
+    for (auto _ : st) {
+        constitutive_pass(P, m);
+        for (std::size_t i = 0; i < P.n_real; ++i) {
+            const Sym6 trial = P.S.get(i);
+            benchmark::DoNotOptimize(
+                radial_return(m.yield, trial, P.eps_p[i], m.G, 1e-8, m.temperature(P.e[i])));
+            benchmark::DoNotOptimize(spalls(P.p[i], trial, m.sigma_p));
+        }
+    }
+    per_particle(st, P.n_real);
+}
+BENCHMARK(BM_ConstitutiveAndFracture)->Unit(benchmark::kMillisecond);
+
+static void BM_FragmentClustering(benchmark::State& st) {
+    State& s = state();
+    const double link = s.cfg.link * s.cfg.body.lattice;
+    for (auto _ : st) benchmark::DoNotOptimize(find_fragments(s.prop.particles(), link).fragments.size());
+    per_particle(st, s.prop.particles().n_real);
+}
+BENCHMARK(BM_FragmentClustering)->Unit(benchmark::kMillisecond);
+
+BENCHMARK_MAIN();
