@@ -18,6 +18,7 @@ find_package(CLI11 REQUIRED)
 find_package(fmt REQUIRED)
 find_package(nlohmann_json 3.10 REQUIRED)
 find_package(OpenMP REQUIRED)
+find_package(MPI COMPONENTS CXX)  # optional: mpirun distribution of studies
 
 add_compile_options(-Wall -Wextra -Wpedantic)
 if(FRAGSPH_NATIVE)

@@ -5,11 +5,17 @@ add_library(fragsph_lib STATIC
   analysis/fragments.cpp analysis/ensemble_stats.cpp analysis/scaling_fit.cpp
   io/units.cpp io/deck_schema.cpp io/deck.cpp io/config_builder.cpp io/atomic_file.cpp
   io/results_writer.cpp io/vtu_writer.cpp
-  app/run_command.cpp)
+  study/plan.cpp study/result_store.cpp study/executor_local.cpp study/executor_mpi.cpp study/study_report.cpp
+  study/study_runner.cpp io/study_deck.cpp
+  app/run_command.cpp app/study_commands.cpp)
 target_include_directories(fragsph_lib PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(fragsph_lib PUBLIC Eigen3::Eigen fmt::fmt nlohmann_json::nlohmann_json OpenMP::OpenMP_CXX
   tomlplusplus::tomlplusplus)
 target_compile_definitions(fragsph_lib PUBLIC FRAGSPH_VERSION="${PROJECT_VERSION}")
+if(MPI_CXX_FOUND)
+  target_link_libraries(fragsph_lib PUBLIC MPI::MPI_CXX)
+  target_compile_definitions(fragsph_lib PRIVATE FRAGSPH_HAVE_MPI=1)
+endif()
 
 add_executable(fragsph app/main.cpp)
 target_link_libraries(fragsph PRIVATE fragsph_lib CLI11::CLI11)

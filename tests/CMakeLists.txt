@@ -20,6 +20,7 @@ fragsph_test(physics_tests physics/eos_test.cpp physics/strength_test.cpp physic
 fragsph_test(io_tests io/units_test.cpp io/deck_test.cpp io/output_test.cpp)
 fragsph_test(analysis_tests analysis/fragments_test.cpp analysis/ensemble_stats_test.cpp analysis/scaling_fit_test.cpp)
 add_dependencies(io_tests fragsph)
+fragsph_test(study_tests study/plan_test.cpp)
 
 # Solver verification: heavier, run once with 2 threads (thread independence is its own test).
 add_executable(solver_tests solver/planar_impact_test.cpp solver/conservation_test.cpp solver/behaviour_test.cpp
@@ -38,3 +39,10 @@ add_test(NAME cli.exit_codes
 add_test(NAME cli.vtu_readable_by_meshio
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/app/vtu_test.sh $<TARGET_FILE:fragsph> ${CMAKE_CURRENT_SOURCE_DIR})
 set_tests_properties(cli.determinism_1_vs_2_threads cli.exit_codes cli.vtu_readable_by_meshio PROPERTIES LABELS cli)
+
+add_test(NAME cli.study_serial_jobs_mpi_resume
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/study/study_cli_test.sh $<TARGET_FILE:fragsph>)
+set_tests_properties(cli.study_serial_jobs_mpi_resume PROPERTIES LABELS cli TIMEOUT 900)
+add_test(NAME cli.fit_table2
+  COMMAND bash -c "$<TARGET_FILE:fragsph> fit ${PROJECT_SOURCE_DIR}/tests/study/table2.csv | /usr/bin/python3 -c 'import json,sys; m=json.load(sys.stdin)[\"methods\"]; p=m[\"paper\"]; assert abs(p[\"vc_inf\"]-0.446)<0.003 and abs(p[\"nu\"]-0.459)<0.01, p; assert m[\"nlls\"][\"ok\"]; print(p[\"vc_inf\"], p[\"nu\"])'")
+set_tests_properties(cli.fit_table2 PROPERTIES LABELS cli)

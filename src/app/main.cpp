@@ -2,9 +2,12 @@
  *  @brief The fragsph command line (CLI11): run, deck. */
 #include <fmt/format.h>
 #include <CLI/CLI.hpp>
+#include <string>
 
 #include "app/run_command.hpp"
+#include "app/study_commands.hpp"
 #include "io/deck_schema.hpp"
+#include "study/executor.hpp"
 
 #ifndef FRAGSPH_VERSION
 #define FRAGSPH_VERSION "0.0.0"
@@ -25,6 +28,24 @@ int main(int argc, char** argv) {
 
     app.add_subcommand("deck", "print the embedded default deck: every key with its unit and range");
 
+    fragsph::StudyCliOptions so;
+    auto* study =
+        app.add_subcommand("study", "run a study: ensembles x velocities x sizes x regimes (resumable)");
+    study->add_option("deck", so.deck, "study deck (TOML)")->required();
+    study->add_option("--jobs,-j", so.jobs,
+                      "concurrent runs on this machine (each with study.threads threads)");
+    study->add_option("--shard", so.shard, "i/n: run only every n-th run starting at i (job arrays)");
+    study->add_flag("--quiet,-q", so.quiet, "no progress lines");
+    fragsph::StudyCliOptions ao;
+    auto* analyze =
+        app.add_subcommand("analyze", "statistics, V_c table and fits from a study's stored results");
+    analyze->add_option("dir", ao.deck, "the study's output directory")->required();
+    analyze->add_flag("--quiet,-q", ao.quiet, "no progress lines");
+    std::string fit_csv;
+    auto* fit = app.add_subcommand("fit", "fit V_c(N) = finite-size scaling from a CSV (N, vc_*, vc_*_err)");
+    fit->add_option("csv", fit_csv, "table, e.g. the paper's Table 2 or a study's table2.csv")->required();
+
+    if (argc > 1 && std::string(argv[1]) == "study") fragsph::mpi_init(&argc, &argv);  // only under mpirun
     try {
         app.parse(argc, argv);
     } catch (const CLI::ParseError& e) {
@@ -35,5 +56,8 @@ int main(int argc, char** argv) {
         fmt::print("{}", fragsph::default_deck_text());
         return 0;
     }
+    if (app.got_subcommand("study")) return fragsph::study_command(so);
+    if (app.got_subcommand("analyze")) return fragsph::analyze_command(ao);
+    if (app.got_subcommand("fit")) return fragsph::fit_command(fit_csv);
     return fragsph::run_command(ro);
 }

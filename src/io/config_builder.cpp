@@ -145,6 +145,7 @@ RunConfig build_run_config(Deck& d) {
     cfg.out_dir = d.text("output.dir");
     cfg.vtu_every = d.number("output.vtu_every");
     cfg.progress = d.boolean("output.progress");
+    cfg.final_state = d.boolean("output.final_state");
     return cfg;
 }
 

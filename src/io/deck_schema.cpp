@@ -110,6 +110,8 @@ const std::vector<KeySpec> kSchema = {
     {"output", "dir", K::Text, Dim::None, "\"out/run\"", -inf, inf, false, false, "", "output directory"},
     {"output", "vtu_every", K::Quantity, Dim::Time, "0", 0, 1, false, false, "",
      "ParaView snapshot interval (0: none)"},
+    {"output", "final_state", K::Boolean, Dim::None, "false", -inf, inf, false, false, "",
+     "write final_state.bin (x, y, z of every particle, float64) for re-clustering with other link lengths"},
     {"output", "progress", K::Boolean, Dim::None, "true", -inf, inf, false, false, "",
      "progress lines on stderr"},
 };

@@ -45,6 +45,7 @@ nlohmann::json summary_json(const RunResult& r, const RunConfig& cfg) {
     j["mean_neighbors"] = r.mean_neighbors;
     j["impact_velocity"] = cfg.velocity;
     j["lattice"] = cfg.body.lattice;
+    j["particle_mass"] = r.particle_mass;
     nlohmann::json t;
     for (std::size_t p = 0; p < static_cast<std::size_t>(Phase::Count); ++p)
         t[std::string(kPhaseNames[p])] = r.timers.seconds(static_cast<Phase>(p));
@@ -55,6 +56,12 @@ nlohmann::json summary_json(const RunResult& r, const RunConfig& cfg) {
 void write_results(const std::string& dir, const RunResult& r, const RunConfig& cfg) {
     write_atomic(dir + "/census.csv", census_csv(r.history));
     write_atomic(dir + "/fragments.csv", fragments_csv(r.catalog));
+    if (cfg.final_state) {
+        const auto* bytes = reinterpret_cast<const char*>(r.final_positions.data());
+        write_atomic(dir + "/final_state.bin",
+                     std::string_view(bytes, r.final_positions.size() * sizeof(double)));
+    }
+    // Last: its presence marks a finished run (the study's result store relies on it).
     write_atomic(dir + "/summary.json", summary_json(r, cfg).dump(2) + "\n");
 }
 

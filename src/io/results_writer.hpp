@@ -18,7 +18,8 @@ std::string fragments_csv(const FragmentCatalog& cat);
 /// summary.json of a run (see README for the keys).
 nlohmann::json summary_json(const RunResult& r, const RunConfig& cfg);
 
-/// Writes census.csv, fragments.csv and summary.json into dir, each atomically.
+/// Writes census.csv, fragments.csv, final_state.bin (if asked) and, last, summary.json into dir, each
+/// atomically.
 void write_results(const std::string& dir, const RunResult& r, const RunConfig& cfg);
 
 }  // namespace fragsph

@@ -44,6 +44,7 @@ struct RunConfig {
     std::string out_dir = "out/run";
     double vtu_every = 0.0;  ///< [s], 0: none
     bool progress = true;
+    bool final_state = false;  ///< write final_state.bin
 };
 
 }  // namespace fragsph

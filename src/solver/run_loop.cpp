@@ -97,6 +97,12 @@ RunResult run_impact(const RunConfig& cfg, Particles initial, RunObserver& obs) 
     res.failed_fraction = static_cast<double>(failed) / static_cast<double>(res.n_particles);
     res.energy_final = prop.kinetic_energy() + prop.internal_energy();
     res.mean_neighbors = prop.neighbors().mean_count();
+    const Particles& P = prop.particles();
+    res.particle_mass = P.mass.empty() ? 0.0 : P.mass[0];
+    res.final_positions.resize(3 * P.n_real);
+    for (std::size_t i = 0; i < P.n_real; ++i)
+        res.final_positions[3 * i] = P.r.x[i], res.final_positions[3 * i + 1] = P.r.y[i],
+                                res.final_positions[3 * i + 2] = P.r.z[i];
     res.timers = prop.timers();
     res.wall_seconds = std::chrono::duration<double>(clock::now() - wall0).count();
     return res;

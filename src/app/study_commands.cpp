@@ -1,0 +1,137 @@
+/** @file
+ *  @brief Study commands. */
+#include "app/study_commands.hpp"
+
+#include <fmt/format.h>
+#include <algorithm>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include "io/atomic_file.hpp"
+#include "io/deck.hpp"
+#include "io/study_deck.hpp"
+#include "study/executor.hpp"
+#include "study/study_report.hpp"
+#include "study/study_runner.hpp"
+
+namespace fragsph {
+
+namespace {
+template <class F>
+int guarded(F&& f) {
+    try {
+        return f();
+    } catch (const DeckError& e) {
+        fmt::print(stderr, "fragsph: error: {}\n", e.what());
+        return 2;
+    } catch (const std::exception& e) {
+        fmt::print(stderr, "fragsph: error: {}\n", e.what());
+        return 1;
+    }
+}
+
+std::string read_all(const std::string& path) {
+    std::ifstream in(path);
+    if (!in) throw DeckError(fmt::format("{}: cannot read", path));
+    std::stringstream ss;
+    ss << in.rdbuf();
+    return ss.str();
+}
+}  // namespace
+
+int study_command(const StudyCliOptions& o) {
+    if (mpi_active() && mpi_rank() > 0) {
+        mpi_worker();
+        mpi_shutdown();
+        return 0;
+    }
+    const int code = guarded([&] {
+        const StudyConfig sc = read_study_deck(o.deck);
+        StudyOptions opt;
+        opt.jobs = o.jobs, opt.progress = !o.quiet;
+        if (!o.shard.empty()) {
+            if (std::sscanf(o.shard.c_str(), "%d/%d", &opt.shard, &opt.shards) != 2 || opt.shards < 1 ||
+                opt.shard < 0 || opt.shard >= opt.shards)
+                throw DeckError(fmt::format("--shard {}: expected i/n with 0 <= i < n", o.shard));
+        }
+        std::filesystem::create_directories(sc.out_dir);
+        // The study deck travels with its results, so `fragsph analyze DIR` needs nothing else.
+        write_atomic(sc.out_dir + "/study.toml", read_all(o.deck));
+        write_atomic(sc.out_dir + "/base.toml", sc.base_deck_text);
+        return run_study(sc, opt);
+    });
+    mpi_shutdown();
+    return code;
+}
+
+int analyze_command(const StudyCliOptions& o) {
+    return guarded([&] {
+        const std::string base = read_all(o.deck + "/base.toml");
+        StudyConfig sc = read_study_deck(o.deck + "/study.toml", &base);
+        sc.out_dir = o.deck;
+        StudyOptions opt;
+        opt.execute = false, opt.progress = !o.quiet;
+        return run_study(sc, opt);
+    });
+}
+
+int fit_command(const std::string& csv_path) {
+    return guarded([&] {
+        std::istringstream in(read_all(csv_path));
+        std::string line;
+        std::getline(in, line);
+        std::vector<std::string> cols;
+        {
+            std::stringstream hs(line);
+            std::string c;
+            while (std::getline(hs, c, ',')) cols.push_back(c);
+        }
+        std::vector<double> N;
+        std::vector<std::string> names;
+        std::vector<int> vcol, ecol;
+        int ncol = -1;
+        for (int k = 0; k < static_cast<int>(cols.size()); ++k) {
+            if (cols[static_cast<std::size_t>(k)] == "N")
+                ncol = k;
+            else if (cols[static_cast<std::size_t>(k)].rfind("vc_", 0) == 0 &&
+                     !cols[static_cast<std::size_t>(k)].ends_with("_err"))
+                names.push_back(cols[static_cast<std::size_t>(k)]), vcol.push_back(k);
+        }
+        if (ncol < 0 || names.empty())
+            throw DeckError(
+                fmt::format("{}:1: the header needs a column N and at least one vc_* column", csv_path));
+        for (const auto& n : names) {
+            const auto it = std::find(cols.begin(), cols.end(), n + "_err");
+            ecol.push_back(it == cols.end() ? -1 : static_cast<int>(it - cols.begin()));
+        }
+        std::vector<std::vector<double>> vc(names.size()), err(names.size());
+        int lineno = 1;
+        while (std::getline(in, line)) {
+            ++lineno;
+            if (line.empty()) continue;
+            std::vector<std::string> f;
+            std::stringstream ls(line);
+            std::string c;
+            while (std::getline(ls, c, ',')) f.push_back(c);
+            auto num = [&](int k) {
+                try {
+                    return std::stod(f.at(static_cast<std::size_t>(k)));
+                } catch (const std::exception&) {
+                    throw DeckError(fmt::format("{}:{}: column '{}' is not a number", csv_path, lineno,
+                                                cols[static_cast<std::size_t>(k)]));
+                }
+            };
+            N.push_back(num(ncol));
+            for (std::size_t r = 0; r < names.size(); ++r) {
+                vc[r].push_back(num(vcol[r]));
+                err[r].push_back(ecol[r] >= 0 ? num(ecol[r]) : 0.0);
+            }
+        }
+        fmt::print("{}\n", fit_json(N, names, vc, err).dump(2));
+        return 0;
+    });
+}
+
+}  // namespace fragsph

@@ -1,0 +1,21 @@
+/** @file
+ *  @brief `fragsph study`, `fragsph analyze`, `fragsph fit`. */
+#pragma once
+
+#include <string>
+
+namespace fragsph {
+
+struct StudyCliOptions {
+    std::string deck;  ///< study deck (study), or results directory (analyze)
+    int jobs = 1;
+    std::string shard;  ///< "i/n"
+    bool quiet = false;
+};
+
+int study_command(const StudyCliOptions& o);
+int analyze_command(const StudyCliOptions& o);
+/// Prints {"methods": {"paper": ..., "nlls": ...}} for a CSV with N and vc_* columns (optional *_err).
+int fit_command(const std::string& csv_path);
+
+}  // namespace fragsph

@@ -1,0 +1,84 @@
+/** @file
+ *  @brief Study planning. */
+#include "study/plan.hpp"
+
+#include <fmt/format.h>
+#include <cmath>
+#include <numbers>
+#include <random>
+
+#include "analysis/ensemble_stats.hpp"
+#include "core/body.hpp"
+
+namespace fragsph {
+
+std::string hash_hex(const std::string& text) {
+    std::uint64_t h = 1469598103934665603ULL;
+    for (unsigned char c : text) h = (h ^ c) * 1099511628211ULL;
+    return fmt::format("{:016x}", h);
+}
+
+double member_rotation(std::uint64_t seed, int member) {
+    std::mt19937_64 rng(seed * 1000003ULL + static_cast<std::uint64_t>(member));
+    return static_cast<double>(rng() >> 11) * 0x1.0p-53 * 0.5 * std::numbers::pi;
+}
+
+std::vector<Series> plan_series(const StudyConfig& sc, double lattice) {
+    std::vector<double> diam = sc.diameters;
+    for (double n : sc.target_N) {
+        // Smallest diameter (in steps of a/100) whose sphere holds at least n sites.
+        double d = 2.0 * lattice * std::cbrt(3.0 * n / (4.0 * std::numbers::pi)) * 0.97;
+        while (sphere_site_count(d, lattice) < static_cast<std::size_t>(n)) d += 0.01 * lattice;
+        diam.push_back(d);
+    }
+    std::vector<Series> out;
+    for (std::size_t s = 0; s < diam.size(); ++s)
+        for (std::size_t r = 0; r < sc.eps0.size(); ++r) {
+            Series se;
+            se.size_index = s, se.regime_index = r, se.diameter = diam[s], se.eps0 = sc.eps0[r];
+            se.N = sphere_site_count(diam[s], lattice);
+            se.label = fmt::format("D{:.4g}mm_{}", diam[s] * 1e3, sc.regime_names[r]);
+            out.push_back(se);
+        }
+    return out;
+}
+
+std::vector<RunSpec> plan_runs(const StudyConfig& sc, const Series& s, std::size_t series_index, double v) {
+    std::vector<RunSpec> out;
+    for (int j = 0; j < sc.members; ++j) {
+        RunSpec r;
+        r.series = series_index, r.velocity = v, r.member = j, r.rotation = member_rotation(sc.seed, j);
+        // The run's own keys go last in a [section] of their own each, as TOML tables may not repeat: they
+        // are applied as overrides by the runner, so the deck text here lists them as "key=value" lines.
+        std::string text;
+        for (const auto& set : sc.sets) text += set + "\n";
+        text += fmt::format("body.shape=sphere\nbody.diameter={}\nmaterial.eps0={}\nimpact.velocity={}\n",
+                            s.diameter, s.eps0, v);
+        text += fmt::format("body.rotation={}\nbody.rotation_axis=z\nfragments.link={}\n", r.rotation,
+                            sc.links.front());
+        text += fmt::format(
+            "run.threads={}\noutput.final_state=true\noutput.progress=false\noutput.vtu_every=0\n",
+            sc.threads);
+        r.deck_text = text;
+        r.key = fmt::format("{}_v{:.1f}_m{:02d}_{}", s.label, v, j,
+                            hash_hex(sc.base_deck_text + "\n" + text).substr(0, 12));
+        out.push_back(std::move(r));
+    }
+    return out;
+}
+
+std::vector<double> refinement(const std::vector<double>& v, const std::vector<double>& mavr,
+                               double refine_to) {
+    std::vector<double> add;
+    if (refine_to <= 0.0 || v.size() < 2) return add;
+    const std::size_t k = argmax(mavr);
+    auto consider = [&](std::size_t a, std::size_t b) {
+        if (v[b] - v[a] > refine_to * (1.0 + 1e-9))
+            add.push_back(std::round(0.5 * (v[a] + v[b]) * 1e6) * 1e-6);
+    };
+    if (k > 0) consider(k - 1, k);
+    if (k + 1 < v.size()) consider(k, k + 1);
+    return add;
+}
+
+}  // namespace fragsph

@@ -1,0 +1,38 @@
+/** @file
+ *  @brief The study's result store: one directory per run under <out>/runs/<key>/, keyed by its deck.
+ *  A run is finished when summary.json exists (written last and atomically by the run), failed when
+ *  error.json exists. Restarting a study skips finished and failed runs, so nothing finished is lost. */
+#pragma once
+
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "analysis/ensemble_stats.hpp"
+
+namespace fragsph {
+
+enum class RunStatus { Pending, Done, Failed };
+
+class ResultStore {
+public:
+    explicit ResultStore(std::string out_dir) : out_(std::move(out_dir)) {}
+
+    std::string run_dir(const std::string& key) const { return out_ + "/runs/" + key; }
+    RunStatus status(const std::string& key) const;
+
+    /// The run's result re-clustered with each link length [lattice periods]; nullopt if not finished.
+    /// Fragments come from final_state.bin, so any link can be analysed without re-running.
+    std::optional<std::vector<MemberResult>> load(const std::string& key,
+                                                  const std::vector<double>& links) const;
+
+    /// Records a failure (exit code and the run's last stderr lines) in error.json.
+    void record_failure(const std::string& key, int exit_code, const std::string& stderr_tail) const;
+
+    const std::string& out_dir() const { return out_; }
+
+private:
+    std::string out_;
+};
+
+}  // namespace fragsph

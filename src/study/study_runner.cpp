@@ -1,0 +1,145 @@
+/** @file
+ *  @brief Study rounds, refinement and report. */
+#include "study/study_runner.hpp"
+
+#include <fmt/format.h>
+#include <algorithm>
+#include <chrono>
+#include <filesystem>
+#include <map>
+#include <set>
+
+#include "io/atomic_file.hpp"
+#include "io/config_builder.hpp"
+#include "io/deck.hpp"
+#include "study/executor.hpp"
+#include "study/plan.hpp"
+#include "study/result_store.hpp"
+#include "study/study_report.hpp"
+
+namespace fragsph {
+
+namespace {
+
+/// The resolved run deck of a planned run: base deck, the study's [set], the run's own keys.
+std::string resolved_run_deck(const StudyConfig& sc, const RunSpec& r, const std::string& dir) {
+    Deck d = Deck::from_text(sc.base_deck_text, sc.base_origin);
+    std::size_t start = 0;
+    while (start < r.deck_text.size()) {
+        const std::size_t end = r.deck_text.find('\n', start);
+        const std::string line = r.deck_text.substr(start, end - start);
+        if (!line.empty()) d.set(line);
+        start = end == std::string::npos ? r.deck_text.size() : end + 1;
+    }
+    d.set("output.dir=\"" + dir + "\"");
+    d.resolve();
+    RunConfig cfg = build_run_config(d);  // validates and fills the "auto" values
+    (void)cfg;
+    return d.resolved_text();
+}
+
+double base_lattice(const StudyConfig& sc) {
+    Deck d = Deck::from_text(sc.base_deck_text, sc.base_origin);
+    for (const auto& s : sc.sets) d.set(s);
+    d.resolve();
+    return d.number("body.lattice");
+}
+
+}  // namespace
+
+int run_study(const StudyConfig& sc, const StudyOptions& opt) {
+    namespace fs = std::filesystem;
+    const ResultStore store(sc.out_dir);
+    const auto series = plan_series(sc, base_lattice(sc));
+    std::vector<std::set<double>> vel(series.size());
+    for (auto& v : vel) v.insert(sc.velocities.begin(), sc.velocities.end());
+    const bool use_mpi = mpi_active();
+    const auto t0 = std::chrono::steady_clock::now();
+    std::size_t total_failed = 0;
+    bool waiting_for_shards = false;
+
+    for (int round = 0; round < 30; ++round) {
+        // Plan the round: every (series, velocity, member) not yet in the store.
+        std::vector<PendingRun> pending;
+        std::size_t index = 0;
+        for (std::size_t s = 0; s < series.size(); ++s)
+            for (double v : vel[s])
+                for (const RunSpec& r : plan_runs(sc, series[s], s, v)) {
+                    if (store.status(r.key) != RunStatus::Pending) continue;
+                    const bool mine =
+                        static_cast<int>(index++ % static_cast<std::size_t>(opt.shards)) == opt.shard;
+                    if (!opt.execute || !mine) {
+                        waiting_for_shards = waiting_for_shards || opt.execute;
+                        continue;
+                    }
+                    const std::string dir = store.run_dir(r.key);
+                    fs::create_directories(dir);
+                    write_atomic(dir + "/deck.toml", resolved_run_deck(sc, r, dir));
+                    pending.push_back({r.key});
+                }
+        if (!pending.empty()) {
+            if (opt.progress)
+                fmt::print(stderr, "fragsph study: round {}: {} runs\n", round + 1, pending.size());
+            auto done = [&](std::size_t k, std::size_t n, const std::string& key, int code) {
+                if (!opt.progress) return;
+                const double el =
+                    std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+                fmt::print(stderr, "  [{}/{}] {} {}  elapsed {:.0f} s  ETA {:.0f} s\n", k, n, key,
+                           code == 0 ? "done" : fmt::format("FAILED (exit {})", code), el,
+                           el / static_cast<double>(k) * static_cast<double>(n - k));
+            };
+            total_failed +=
+                use_mpi ? run_mpi(store, pending, done) : run_local(store, pending, opt.jobs, done);
+        }
+        if (waiting_for_shards) break;  // refinement needs the other shards' results: rerun after them
+        // Refine each series around its M_avr peak (primary link), from complete ensembles only.
+        bool added = false;
+        for (std::size_t s = 0; s < series.size() && sc.refine_to > 0.0; ++s) {
+            std::vector<double> v, mavr;
+            for (double vv : vel[s]) {
+                double sum = 0.0;
+                int n = 0;
+                for (const RunSpec& r : plan_runs(sc, series[s], s, vv))
+                    if (auto m = store.load(r.key, {sc.links.front()})) sum += (*m)[0].m2_over_m1, ++n;
+                if (n == 0) continue;
+                v.push_back(vv), mavr.push_back(sum / n);
+            }
+            for (double nv : refinement(v, mavr, sc.refine_to))
+                if (vel[s].insert(nv).second) added = true;
+        }
+        if (!added) break;
+    }
+
+    // Report from the store.
+    std::vector<SeriesData> data;
+    std::vector<std::string> failed;
+    for (std::size_t s = 0; s < series.size(); ++s) {
+        SeriesData sd;
+        sd.series = series[s];
+        for (double v : vel[s]) {
+            std::vector<std::vector<MemberResult>> members;
+            for (const RunSpec& r : plan_runs(sc, series[s], s, v)) {
+                if (store.status(r.key) == RunStatus::Failed) failed.push_back(r.key);
+                if (auto m = store.load(r.key, sc.links)) members.push_back(std::move(*m));
+            }
+            if (members.empty()) continue;
+            sd.velocities.push_back(v);
+            sd.members.push_back(std::move(members));
+        }
+        data.push_back(std::move(sd));
+    }
+    std::sort(failed.begin(), failed.end());
+    const nlohmann::json rep = study_report(sc, data, failed);
+    write_atomic(sc.out_dir + "/study.json", rep.dump(1) + "\n");
+    write_atomic(sc.out_dir + "/table2.csv", table2_csv(rep));
+    write_atomic(sc.out_dir + "/table2.md", table2_md(rep));
+    if (opt.progress) {
+        fmt::print(stderr, "fragsph study: {} series, {} failed runs; results in {}/study.json\n",
+                   series.size(), failed.size(), sc.out_dir);
+        if (waiting_for_shards) fmt::print(stderr, "fragsph study: runs of other shards are pending\n");
+    }
+    fmt::print("{}", table2_md(rep));
+    return failed.empty() && total_failed == 0 ? 0 : 1;
+}
+
+}  // namespace fragsph

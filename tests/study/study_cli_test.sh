@@ -1,0 +1,42 @@
+#!/usr/bin/env bash
+# A tiny study run serially, with --jobs 2 and under mpirun -n 2 must give identical study.json; a study
+# killed with SIGKILL mid-way and restarted must end with exactly the uninterrupted results.
+set -euo pipefail
+bin=$1
+here=$(cd "$(dirname "$0")" && pwd)
+d=$(mktemp -d)
+trap 'rm -rf "$d"' EXIT
+deck() {  # deck NAME [extra study keys]: the tiny study writing into $d/NAME
+  mkdir -p "$d/$1"
+  sed "s|^\[study\]|[study]\nout = \"$d/$1/out\"|" "$here/tiny.toml" > "$d/$1/tiny.toml"
+}
+deck serial; deck jobs; deck mpi; deck killed
+"$bin" study "$d/serial/tiny.toml" -q > /dev/null
+"$bin" study "$d/jobs/tiny.toml" --jobs 2 -q > /dev/null
+cmp "$d/serial/out/study.json" "$d/jobs/out/study.json"
+echo "serial == --jobs 2"
+if command -v mpirun > /dev/null; then
+  OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 OMPI_MCA_rmaps_base_oversubscribe=1 \
+    timeout 300 mpirun -n 2 --oversubscribe "$bin" study "$d/mpi/tiny.toml" -q > /dev/null
+  cmp "$d/serial/out/study.json" "$d/mpi/out/study.json"
+  echo "serial == mpirun -n 2"
+fi
+# Kill -9 once some runs have finished (summary.json is the completion mark), then resume.
+"$bin" study "$d/killed/tiny.toml" -q > /dev/null 2>&1 &
+pid=$!
+for _ in $(seq 1 200); do
+  n=$(find "$d/killed/out/runs" -name summary.json 2> /dev/null | wc -l)
+  [ "$n" -ge 4 ] && break
+  sleep 0.05
+done
+kill -9 "$pid" 2> /dev/null || true
+wait "$pid" 2> /dev/null || true
+done_before=$(find "$d/killed/out/runs" -name summary.json | wc -l)
+"$bin" study "$d/killed/tiny.toml" -q > /dev/null
+cmp "$d/serial/out/study.json" "$d/killed/out/study.json"
+echo "killed after $done_before finished runs and resumed: identical"
+# analyze recomputes the same report from the store alone.
+cp "$d/serial/out/study.json" "$d/study.before"
+"$bin" analyze "$d/serial/out" -q > /dev/null
+cmp "$d/study.before" "$d/serial/out/study.json"
+echo "analyze == study"
