@@ -31,6 +31,14 @@ target_compile_definitions(solver_tests PRIVATE FRAGSPH_SOURCE_DIR="${PROJECT_SO
 gtest_discover_tests(solver_tests PROPERTIES ENVIRONMENT "OMP_NUM_THREADS=2" LABELS verification
   DISCOVERY_TIMEOUT 30)
 
+# Long physics runs: ctest -L long (not in the default suite, not in CI).
+add_executable(long_tests solver/long_test.cpp support/deck_run.cpp)
+target_link_libraries(long_tests PRIVATE fragsph_lib GTest::gtest_main)
+target_include_directories(long_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_compile_definitions(long_tests PRIVATE FRAGSPH_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+gtest_discover_tests(long_tests PROPERTIES ENVIRONMENT "OMP_NUM_THREADS=2" LABELS long DISCOVERY_TIMEOUT 30
+  TIMEOUT 1800)
+
 # The CLI as a user runs it: determinism across thread counts, exit codes, VTU readable by meshio.
 add_test(NAME cli.determinism_1_vs_2_threads
   COMMAND ${CMAKE_COMMAND} -E env bash ${CMAKE_CURRENT_SOURCE_DIR}/app/determinism_test.sh $<TARGET_FILE:fragsph>)

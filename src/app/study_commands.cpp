@@ -8,6 +8,7 @@
 #include <filesystem>
 #include <fstream>
 #include <sstream>
+#include <thread>
 
 #include "io/atomic_file.hpp"
 #include "io/deck.hpp"
@@ -50,7 +51,10 @@ int study_command(const StudyCliOptions& o) {
     const int code = guarded([&] {
         const StudyConfig sc = read_study_deck(o.deck);
         StudyOptions opt;
-        opt.jobs = o.jobs, opt.progress = !o.quiet;
+        // Default: fill the cores with single-threaded runs (docs/performance.md: more impacts per hour).
+        const int cores = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+        opt.jobs = o.jobs > 0 ? o.jobs : std::max(1, cores / std::max(1, sc.threads));
+        opt.progress = !o.quiet;
         if (!o.shard.empty()) {
             if (std::sscanf(o.shard.c_str(), "%d/%d", &opt.shard, &opt.shards) != 2 || opt.shards < 1 ||
                 opt.shard < 0 || opt.shard >= opt.shards)

@@ -7,8 +7,8 @@
 namespace fragsph {
 
 struct StudyCliOptions {
-    std::string deck;  ///< study deck (study), or results directory (analyze)
-    int jobs = 1;
+    std::string deck;   ///< study deck (study), or results directory (analyze)
+    int jobs = 0;       ///< 0: cores / study.threads
     std::string shard;  ///< "i/n"
     bool quiet = false;
 };

@@ -4,6 +4,7 @@
 
 #include <fmt/format.h>
 #include <toml++/toml.h>
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -61,7 +62,7 @@ void check_keys(const toml::table& t, const std::string& path) {
         {"study", {"base", "out", "members", "seed", "threads", "links", "bootstrap"}},
         {"sizes", {"diameters", "N"}},
         {"regimes", {"eps0", "names"}},
-        {"velocities", {"list", "from", "to", "step", "refine_to"}},
+        {"velocities", {"list", "K", "from", "to", "step", "refine_to"}},
         {"set", {}}};
     for (auto&& [sec, node] : t) {
         const std::string s(sec.str());
@@ -140,7 +141,25 @@ StudyConfig read_study_deck(const std::string& path, const std::string* base_tex
     } else {
         for (double e : sc.eps0) sc.regime_names.push_back(regime_name(e));
     }
+    if (const toml::table* set = t.at_path("set").as_table())
+        for (auto&& [k, v] : *set) {
+            std::ostringstream os;
+            v.visit([&](auto&& x) { os << x; });  // TOML text of the value (strings quoted)
+            sc.sets.push_back(std::string(k.str()) + "=" + os.str());
+        }
     sc.velocities = r.quantities("velocities.list", Dim::Velocity);
+    // Dimensionless K = rho0 V^2 / Y0 (paper section 2.1) with rho0 and Y0 = A of the base deck.
+    const std::vector<double> K = r.quantities("velocities.K", Dim::None);
+    if (!K.empty()) {
+        Deck b = Deck::from_text(sc.base_deck_text, sc.base_origin);
+        for (const auto& s : sc.sets) b.set(s);
+        b.resolve();
+        const double rho0 = b.number("material.rho0"), Y0 = b.number("material.A");
+        for (double k : K) {
+            if (!(k > 0)) r.fail(t.at_path("velocities.K").node(), "velocities.K", "each K must be > 0");
+            sc.velocities.push_back(std::round(std::sqrt(k * Y0 / rho0) * 1e6) * 1e-6);
+        }
+    }
     if (sc.velocities.empty()) {
         const toml::node* f = t.at_path("velocities.from").node();
         const toml::node* to = t.at_path("velocities.to").node();
@@ -156,12 +175,7 @@ StudyConfig read_study_deck(const std::string& path, const std::string* base_tex
     }
     if (const toml::node* rt = t.at_path("velocities.refine_to").node())
         sc.refine_to = r.quantity(*rt, "velocities.refine_to", Dim::Velocity);
-    if (const toml::table* set = t.at_path("set").as_table())
-        for (auto&& [k, v] : *set) {
-            std::ostringstream os;
-            v.visit([&](auto&& x) { os << x; });  // TOML text of the value (strings quoted)
-            sc.sets.push_back(std::string(k.str()) + "=" + os.str());
-        }
+    std::sort(sc.velocities.begin(), sc.velocities.end());
     // Validate the base deck with the overrides once, so a bad key fails before any run starts.
     Deck d = Deck::from_text(sc.base_deck_text, sc.base_origin);
     for (const auto& s : sc.sets) d.set(s);

@@ -1,0 +1,178 @@
+#!/usr/bin/python3
+"""Figures of a fragsph study, analogues of the paper's Figs. 1-3, as PNG and SVG.
+
+    python3 tools/plot.py out/quick                  # fig1a fig1b fig1c fig3 into out/quick/figures/
+    python3 tools/plot.py out/fig2-a0.198 out/fig2-a0.25 --fig2   # fig2: same N, different (a, D)
+    python3 tools/plot.py out/quick --axis K          # M_avr against K = rho0 V^2 / Y0 instead of V
+
+fig1a: M_avr/m_tot against V (both regimes, bootstrap 95 % bands), one panel per size.
+fig1b: N_avr(m/m_tot) at V_c (log-log); fig1c: N_avr at the hump above V_c.
+fig2:  M_avr/m_tot against V for studies with the same N and different (a, D).
+fig3:  V_c^2 - V_c^2(inf) against N with the paper-method fit lines (needs >= 3 sizes).
+Only matplotlib and numpy (Debian packages) are used.
+"""
+import argparse
+import json
+import os
+
+import matplotlib
+
+matplotlib.use("Agg")
+import matplotlib.pyplot as plt  # noqa: E402
+import numpy as np  # noqa: E402
+
+RHO0, Y0 = 2710.0, 337e6  # the paper's aluminum (DESIGN 5), for the K axis
+MARK = {"high": ("o", "C0", r"$\dot\varepsilon_{eff} \gg 1$ ($\dot\varepsilon_0$ = 1/s)"),
+        "low": ("s", "C3", r"$\dot\varepsilon_{eff} \ll 1$ ($\dot\varepsilon_0$ = 10$^6$/s)")}
+
+
+def load(d):
+    with open(os.path.join(d, "study.json")) as f:
+        return json.load(f)
+
+
+def save(fig, outdir, name):
+    os.makedirs(outdir, exist_ok=True)
+    for ext in ("png", "svg"):
+        fig.savefig(os.path.join(outdir, f"{name}.{ext}"), dpi=150, bbox_inches="tight")
+    plt.close(fig)
+    print(os.path.join(outdir, name + ".png"))
+
+
+def xvals(v, axis):
+    v = np.asarray(v, dtype=float)
+    return RHO0 * v**2 / Y0 if axis == "K" else v * 1e-3
+
+
+def xlabel(axis):
+    return r"$K = \rho_0 V^2 / Y_0$" if axis == "K" else "impact velocity V (km/s)"
+
+
+def style(regime):
+    return MARK.get(regime, ("^", "C2", regime))
+
+
+def by_size(rep):
+    sizes = {}
+    for s in rep["series"]:
+        sizes.setdefault(s["size_index"], []).append(s)
+    return [sizes[k] for k in sorted(sizes)]
+
+
+def fig1a(rep, outdir, axis, link=0):
+    groups = by_size(rep)
+    fig, axes = plt.subplots(1, len(groups), figsize=(4.2 * len(groups), 3.6), squeeze=False)
+    for ax, group in zip(axes[0], groups):
+        for s in group:
+            L = s["links"][link]
+            if not L["velocities"]:
+                continue
+            m, c, lab = style(s["regime"])
+            x = xvals(L["velocities"], axis)
+            ax.fill_between(x, L["mavr_lo"], L["mavr_hi"], color=c, alpha=0.2, lw=0)
+            ax.plot(x, L["mavr"], marker=m, color=c, ms=4, label=lab)
+            if "vc" in L:
+                ax.axvline(xvals([L["vc"]], axis)[0], color=c, ls=":", lw=1)
+            if L.get("hump"):
+                xh = xvals([L["hump"]], axis)[0]
+                ax.annotate("", xy=(xh, np.interp(xh, x, L["mavr"])), xytext=(xh, 1.25 * max(L["mavr"])),
+                            arrowprops=dict(arrowstyle="->", color=c))
+        ax.set_title(f"N = {group[0]['N']}, D = {group[0]['D'] * 1e3:.3g} mm, link {group[0]['links'][link]['link']} a")
+        ax.set_xlabel(xlabel(axis))
+        ax.set_ylabel(r"$M_{avr} / m_{tot}$")
+        ax.grid(alpha=0.3)
+    axes[0][0].legend(fontsize=8)
+    save(fig, outdir, "fig1a" + ("_K" if axis == "K" else ""))
+
+
+def fig1bc(rep, outdir, which):
+    key, name, title = {"b": ("navr_at_vc", "fig1b", "at $V_c$"), "c": ("navr_at_hump", "fig1c", "at the hump")}[which]
+    groups = by_size(rep)
+    fig, axes = plt.subplots(1, len(groups), figsize=(4.2 * len(groups), 3.6), squeeze=False)
+    for ax, group in zip(axes[0], groups):
+        for s in group:
+            L = s["links"][0]
+            if key not in L:
+                continue
+            m, c, lab = style(s["regime"])
+            v = L["vc"] if which == "b" else L["hump"]
+            g, n = np.asarray(L["navr_grid"]), np.asarray(L[key])
+            keep = n > 0
+            ax.loglog(g[keep], n[keep], marker=m, color=c, ms=3, label=f"{lab}, V = {v * 1e-3:.3f} km/s")
+        ax.set_title(f"N = {group[0]['N']}: " + r"$N_{avr}$ " + title)
+        ax.set_xlabel(r"$m / m_{tot}$")
+        ax.set_ylabel(r"$N_{avr}$ (fragments with mass $\geq m$)")
+        ax.grid(alpha=0.3, which="both")
+        ax.legend(fontsize=7)
+    save(fig, outdir, name)
+
+
+def fig3(rep, outdir):
+    fit = rep.get("fit", {}).get("methods", {}).get("paper")
+    if not fit or not fit.get("ok"):
+        print("fig3 skipped: the study has no scaling fit (needs >= 3 sizes and every V_c)")
+        return
+    vinf = fit["vc_inf"]
+    fig, ax = plt.subplots(figsize=(5, 4))
+    N = np.array([row["N"] for row in rep["table2"]], dtype=float)
+    for r in rep["study"]["regimes"]:
+        col = "vc_" + r
+        vc = np.array([row[col] for row in rep["table2"]])
+        m, c, lab = style(r)
+        ax.loglog(N, vc**2 - vinf**2, m, color=c, mfc=c if r == "high" else "none", label=lab)
+        reg = fit["regimes"][col]
+        nn = np.geomspace(N.min() * 0.8, N.max() * 1.25, 50)
+        lam = 1.0 / (3.0 * reg["nu"])
+        # The regime's own line at the shared V_inf: its A' and the slope of its own fit.
+        y = vc**2 - vinf**2
+        a = np.exp(np.mean(np.log(y) + lam * np.log(N)))
+        ax.loglog(nn, a * nn**-lam, "-" if r == "high" else "--", color=c)
+    ax.set_xlabel(r"number of particles $N_{tot}$")
+    ax.set_ylabel(r"$V_c^2 - V_c^2(\infty)$ (km/s)$^2$")
+    ax.set_title(rf"$V_c(\infty)$ = {vinf:.3f} km/s, $\nu$ = {fit['nu']:.3f} $\pm$ {fit['nu_err']:.3f}")
+    ax.grid(alpha=0.3, which="both")
+    ax.legend(fontsize=8)
+    save(fig, outdir, "fig3")
+
+
+def fig2(dirs, outdir, axis):
+    fig, ax = plt.subplots(figsize=(5.5, 4))
+    for k, d in enumerate(dirs):
+        rep = load(d)
+        for s in rep["series"]:
+            L = s["links"][0]
+            if not L["velocities"]:
+                continue
+            x = xvals(L["velocities"], axis)
+            a = s["D"] / (s["N"] * 6 / np.pi) ** (1 / 3)
+            ax.fill_between(x, L["mavr_lo"], L["mavr_hi"], color=f"C{k}", alpha=0.15, lw=0)
+            ax.plot(x, L["mavr"], marker="os^dv"[k % 5], color=f"C{k}", ms=4,
+                    label=f"D = {s['D'] * 1e3:.3g} mm (a ~ {a * 1e3:.3g} mm), N = {s['N']}")
+    ax.set_xlabel(xlabel(axis))
+    ax.set_ylabel(r"$M_{avr} / m_{tot}$")
+    ax.set_title("same N, different (a, D)")
+    ax.grid(alpha=0.3)
+    ax.legend(fontsize=7)
+    save(fig, outdir, "fig2")
+
+
+def main():
+    p = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    p.add_argument("dirs", nargs="+", help="study output directories (with study.json)")
+    p.add_argument("--fig2", action="store_true", help="overlay the studies as the paper's Fig. 2")
+    p.add_argument("--axis", choices=["V", "K"], default="V", help="abscissa of fig1a/fig2")
+    p.add_argument("--out", help="figure directory (default: <first dir>/figures)")
+    a = p.parse_args()
+    outdir = a.out or os.path.join(a.dirs[0], "figures")
+    if a.fig2:
+        fig2(a.dirs, outdir, a.axis)
+        return
+    rep = load(a.dirs[0])
+    fig1a(rep, outdir, a.axis)
+    fig1bc(rep, outdir, "b")
+    fig1bc(rep, outdir, "c")
+    fig3(rep, outdir)
+
+
+if __name__ == "__main__":
+    main()
