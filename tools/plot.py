@@ -32,6 +32,7 @@ def load(d):
 
 
 def save(fig, outdir, name):
+    fig.tight_layout()
     os.makedirs(outdir, exist_ok=True)
     for ext in ("png", "svg"):
         fig.savefig(os.path.join(outdir, f"{name}.{ext}"), dpi=150, bbox_inches="tight")
@@ -97,7 +98,7 @@ def fig1bc(rep, outdir, which):
             m, c, lab = style(s["regime"])
             v = L["vc"] if which == "b" else L["hump"]
             g, n = np.asarray(L["navr_grid"]), np.asarray(L[key])
-            keep = n > 0
+            keep = (n > 0) & (g >= 0.5 / s["N"])  # below one particle nothing changes
             ax.loglog(g[keep], n[keep], marker=m, color=c, ms=3, label=f"{lab}, V = {v * 1e-3:.3f} km/s")
         ax.set_title(f"N = {group[0]['N']}: " + r"$N_{avr}$ " + title)
         ax.set_xlabel(r"$m / m_{tot}$")
