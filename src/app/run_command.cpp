@@ -7,6 +7,7 @@
 #include <cstdio>
 #include <filesystem>
 
+#include "app/exit_codes.hpp"
 #include "io/atomic_file.hpp"
 #include "io/config_builder.hpp"
 #include "io/deck.hpp"
@@ -78,7 +79,7 @@ void print_census(const RunResult& r, const RunConfig& cfg, const std::string& d
 }  // namespace
 
 int run_command(const RunOptions& opt) {
-    try {
+    return with_exit_codes([&] {
         Deck deck = opt.deck_path.empty() ? Deck::from_text(default_deck_text(), "<default deck>")
                                           : Deck::from_file(opt.deck_path);
         for (const auto& s : join_set_words(opt.sets)) deck.set(s);
@@ -102,16 +103,7 @@ int run_command(const RunOptions& opt) {
         write_results(dir, res, cfg);
         print_census(res, cfg, dir);
         return 0;
-    } catch (const DeckError& e) {
-        fmt::print(stderr, "fragsph: error: {}\n", e.what());
-        return 2;
-    } catch (const NonFiniteError& e) {
-        fmt::print(stderr, "fragsph: error: {}\n", e.what());
-        return 3;
-    } catch (const std::exception& e) {
-        fmt::print(stderr, "fragsph: error: {}\n", e.what());
-        return 1;
-    }
+    });
 }
 
 }  // namespace fragsph

@@ -10,6 +10,7 @@
 #include <sstream>
 #include <thread>
 
+#include "app/exit_codes.hpp"
 #include "io/atomic_file.hpp"
 #include "io/deck.hpp"
 #include "io/study_deck.hpp"
@@ -20,19 +21,6 @@
 namespace fragsph {
 
 namespace {
-template <class F>
-int guarded(F&& f) {
-    try {
-        return f();
-    } catch (const DeckError& e) {
-        fmt::print(stderr, "fragsph: error: {}\n", e.what());
-        return 2;
-    } catch (const std::exception& e) {
-        fmt::print(stderr, "fragsph: error: {}\n", e.what());
-        return 1;
-    }
-}
-
 std::string read_all(const std::string& path) {
     std::ifstream in(path);
     if (!in) throw DeckError(fmt::format("{}: cannot read", path));
@@ -48,7 +36,7 @@ int study_command(const StudyCliOptions& o) {
         mpi_shutdown();
         return 0;
     }
-    const int code = guarded([&] {
+    const int code = with_exit_codes([&] {
         const StudyConfig sc = read_study_deck(o.deck);
         StudyOptions opt;
         // Default: fill the cores with single-threaded runs (docs/performance.md: more impacts per hour).
@@ -71,7 +59,7 @@ int study_command(const StudyCliOptions& o) {
 }
 
 int analyze_command(const StudyCliOptions& o) {
-    return guarded([&] {
+    return with_exit_codes([&] {
         const std::string base = read_all(o.deck + "/base.toml");
         StudyConfig sc = read_study_deck(o.deck + "/study.toml", &base);
         sc.out_dir = o.deck;
@@ -82,7 +70,7 @@ int analyze_command(const StudyCliOptions& o) {
 }
 
 int fit_command(const std::string& csv_path) {
-    return guarded([&] {
+    return with_exit_codes([&] {
         std::istringstream in(read_all(csv_path));
         std::string line;
         std::getline(in, line);
