@@ -4,6 +4,8 @@
 
 #include <fmt/format.h>
 
+#include <sys/resource.h>
+
 #include "io/atomic_file.hpp"
 
 namespace fragsph {
@@ -43,6 +45,9 @@ nlohmann::json summary_json(const RunResult& r, const RunConfig& cfg) {
     j["energy_initial"] = r.energy_initial;
     j["energy_final"] = r.energy_final;
     j["mean_neighbors"] = r.mean_neighbors;
+    rusage ru{};
+    getrusage(RUSAGE_SELF, &ru);
+    j["peak_memory_bytes"] = static_cast<double>(ru.ru_maxrss) * 1024.0;  // whole process, Linux reports KiB
     j["impact_velocity"] = cfg.velocity;
     j["lattice"] = cfg.body.lattice;
     j["particle_mass"] = r.particle_mass;
