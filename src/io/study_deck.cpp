@@ -177,9 +177,13 @@ StudyConfig read_study_deck(const std::string& path, const std::string* base_tex
         sc.refine_to = r.quantity(*rt, "velocities.refine_to", Dim::Velocity);
     std::sort(sc.velocities.begin(), sc.velocities.end());
     // Validate the base deck with the overrides once, so a bad key fails before any run starts.
-    Deck d = Deck::from_text(sc.base_deck_text, sc.base_origin);
-    for (const auto& s : sc.sets) d.set(s);
-    d.resolve();
+    try {
+        Deck d = Deck::from_text(sc.base_deck_text, sc.base_origin);
+        for (const auto& s : sc.sets) d.set(s);
+        d.resolve();
+    } catch (const DeckError& e) {
+        throw DeckError(fmt::format("{}: [set] or base deck: {}", path, e.what()));
+    }
     return sc;
 }
 

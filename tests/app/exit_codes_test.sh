@@ -36,6 +36,12 @@ expect 2 "unknown key" -- "$bin" run --set "impact.speed=1" --out "$d/o"
 "$bin" --version | grep -q fragsph || { echo "FAIL: --version"; fail=1; }
 "$bin" deck > "$d/deck.toml" && "$bin" run "$d/deck.toml" --set run.max_steps=2 -q --out "$d/o" > /dev/null \
   || { echo "FAIL: the printed deck does not run"; fail=1; }
+# Study decks: unknown key with its line, a bad run key in [set], an unreadable CSV for fit.
+printf '[study]\nmembers = 2\nmembrs = 3\n[sizes]\ndiameters = ["1 mm"]\n[velocities]\nlist = [500.0]\n' > "$d/s1.toml"
+printf '[study]\nout = "%s/so"\n[sizes]\ndiameters = ["1 mm"]\n[velocities]\nlist = [500.0]\n[set]\n"impact.speed" = 1\n' "$d" > "$d/s2.toml"
+expect 2 "s1.toml:3: unknown key 'study.membrs'" -- "$bin" study "$d/s1.toml" -q
+expect 2 "s2.toml: \[set\] or base deck: --set impact.speed=1: unknown key" -- "$bin" study "$d/s2.toml" -q
+expect 2 "cannot read" -- "$bin" fit "$d/missing.csv"
 # The spelling, unquoted: the shell splits the value into two words.
 "$bin" run --set impact.velocity=0.55 km/s --set run.max_steps=1 -q --out "$d/o" > /dev/null \
   && grep -q "^velocity = 550" "$d/o/resolved.toml" || { echo "FAIL: unquoted --set value with a unit"; fail=1; }
