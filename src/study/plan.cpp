@@ -48,18 +48,17 @@ std::vector<RunSpec> plan_runs(const StudyConfig& sc, const Series& s, std::size
     for (int j = 0; j < sc.members; ++j) {
         RunSpec r;
         r.series = series_index, r.velocity = v, r.member = j, r.rotation = member_rotation(sc.seed, j);
-        // The run's own keys go last in a [section] of their own each, as TOML tables may not repeat: they
-        // are applied as overrides by the runner, so the deck text here lists them as "key=value" lines.
-        std::string text;
-        for (const auto& set : sc.sets) text += set + "\n";
-        text += fmt::format("body.shape=sphere\nbody.diameter={}\nmaterial.eps0={}\nimpact.velocity={}\n",
-                            s.diameter, s.eps0, v);
-        text += fmt::format("body.rotation={}\nbody.rotation_axis=z\nfragments.link={}\n", r.rotation,
-                            sc.links.front());
-        text += fmt::format(
-            "run.threads={}\noutput.final_state=true\noutput.progress=false\noutput.vtu_every=0\n",
-            sc.threads);
-        r.deck_text = text;
+        r.overrides = sc.sets;
+        for (std::string o :
+             {fmt::format("body.shape=sphere"), fmt::format("body.diameter={}", s.diameter),
+              fmt::format("material.eps0={}", s.eps0), fmt::format("impact.velocity={}", v),
+              fmt::format("body.rotation={}", r.rotation), fmt::format("body.rotation_axis=z"),
+              fmt::format("fragments.link={}", sc.links.front()), fmt::format("run.threads={}", sc.threads),
+              std::string("output.final_state=true"), std::string("output.progress=false"),
+              std::string("output.vtu_every=0")})
+            r.overrides.push_back(std::move(o));
+        std::string text;  // the key hashes the base deck and the overrides, one per line
+        for (const auto& o : r.overrides) text += o + "\n";
         r.key = fmt::format("{}_v{:.1f}_m{:02d}_{}", s.label, v, j,
                             hash_hex(sc.base_deck_text + "\n" + text).substr(0, 12));
         out.push_back(std::move(r));

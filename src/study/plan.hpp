@@ -29,8 +29,9 @@ struct RunSpec {
     double velocity = 0.0;  ///< [m/s]
     int member = 0;
     double rotation = 0.0;  ///< [rad] about z
-    std::string deck_text;  ///< the full run deck (base + [set] + this run's keys)
-    std::string key;        ///< directory name: readable prefix + hash of deck_text
+    std::vector<std::string>
+        overrides;    ///< "key=value" on top of the base deck: the study's [set], then the run's
+    std::string key;  ///< directory name: readable prefix + hash of deck_text
 };
 
 /// The series of a study (sizes x regimes); the lattice period comes from the base deck.

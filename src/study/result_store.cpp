@@ -51,6 +51,12 @@ std::optional<std::vector<MemberResult>> ResultStore::load(const std::string& ke
     return out;
 }
 
+std::optional<double> ResultStore::m2_over_m1(const std::string& key) const {
+    std::ifstream sj(run_dir(key) + "/summary.json");
+    if (!sj) return std::nullopt;
+    return nlohmann::json::parse(sj).at("m2_over_m1").get<double>();
+}
+
 void ResultStore::record_failure(const std::string& key, int exit_code,
                                  const std::string& stderr_tail) const {
     nlohmann::json j;

@@ -26,6 +26,9 @@ public:
     std::optional<std::vector<MemberResult>> load(const std::string& key,
                                                   const std::vector<double>& links) const;
 
+    /// The run's own (M2/M1)/m_tot (its link, the study's first) from summary.json; nullopt if not finished.
+    std::optional<double> m2_over_m1(const std::string& key) const;
+
     /// Records a failure (exit code and the run's last stderr lines) in error.json.
     void record_failure(const std::string& key, int exit_code, const std::string& stderr_tail) const;
 

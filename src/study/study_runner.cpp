@@ -24,17 +24,10 @@ namespace {
 /// The resolved run deck of a planned run: base deck, the study's [set], the run's own keys.
 std::string resolved_run_deck(const StudyConfig& sc, const RunSpec& r, const std::string& dir) {
     Deck d = Deck::from_text(sc.base_deck_text, sc.base_origin);
-    std::size_t start = 0;
-    while (start < r.deck_text.size()) {
-        const std::size_t end = r.deck_text.find('\n', start);
-        const std::string line = r.deck_text.substr(start, end - start);
-        if (!line.empty()) d.set(line);
-        start = end == std::string::npos ? r.deck_text.size() : end + 1;
-    }
+    for (const auto& o : r.overrides) d.set(o);
     d.set("output.dir=\"" + dir + "\"");
     d.resolve();
-    RunConfig cfg = build_run_config(d);  // validates and fills the "auto" values
-    (void)cfg;
+    build_run_config(d);  // validates the combination and fills the "auto" values into the deck
     return d.resolved_text();
 }
 
@@ -92,7 +85,8 @@ int run_study(const StudyConfig& sc, const StudyOptions& opt) {
                 use_mpi ? run_mpi(store, pending, done) : run_local(store, pending, opt.jobs, done);
         }
         if (waiting_for_shards) break;  // refinement needs the other shards' results: rerun after them
-        // Refine each series around its M_avr peak (primary link), from complete ensembles only.
+        // Refine each series around its M_avr peak (primary link) from the finished members; the runs' own
+        // summary.json holds M2/M1 for the primary link, so nothing is re-clustered here.
         bool added = false;
         for (std::size_t s = 0; s < series.size() && sc.refine_to > 0.0; ++s) {
             std::vector<double> v, mavr;
@@ -100,7 +94,7 @@ int run_study(const StudyConfig& sc, const StudyOptions& opt) {
                 double sum = 0.0;
                 int n = 0;
                 for (const RunSpec& r : plan_runs(sc, series[s], s, vv))
-                    if (auto m = store.load(r.key, {sc.links.front()})) sum += (*m)[0].m2_over_m1, ++n;
+                    if (auto m = store.m2_over_m1(r.key)) sum += *m, ++n;
                 if (n == 0) continue;
                 v.push_back(vv), mavr.push_back(sum / n);
             }

@@ -2,6 +2,7 @@
  *  @brief Study planning: member orientations, run keys, refinement around the peak. */
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <numbers>
 
 #include "io/deck_schema.hpp"
@@ -31,9 +32,12 @@ TEST(StudyPlan, RunsCarryTheirAxesAndStableKeys) {
     EXPECT_EQ(series[0].N, 1839u);
     const auto runs = plan_runs(sc, series[1], 1, 650.0);
     ASSERT_EQ(runs.size(), 3u);
-    EXPECT_NE(runs[0].deck_text.find("material.eps0=1000000"), std::string::npos);
-    EXPECT_NE(runs[0].deck_text.find("impact.velocity=650"), std::string::npos);
-    EXPECT_NE(runs[0].deck_text.find("body.rotation_axis=z"), std::string::npos);
+    auto has = [&](const std::string& o) {
+        return std::find(runs[0].overrides.begin(), runs[0].overrides.end(), o) != runs[0].overrides.end();
+    };
+    EXPECT_TRUE(has("material.eps0=1000000"));
+    EXPECT_TRUE(has("impact.velocity=650"));
+    EXPECT_TRUE(has("body.rotation_axis=z"));
     EXPECT_EQ(runs[0].key, plan_runs(sc, series[1], 1, 650.0)[0].key);
     EXPECT_NE(runs[0].key, runs[1].key);
     EXPECT_EQ(runs[2].key.rfind("D3mm_low_v650.0_m02_", 0), 0u) << runs[2].key;
