@@ -75,6 +75,21 @@ public:
         return s5_ * -5.0 * t * t * t;  // u / r = 1/(2h)
     }
 
+    /// dW/dr / r from r^2 without branches, for SIMD loops (0 < r^2 < (2h)^2 assumed; the caller masks the
+    /// rest). Both pieces are evaluated and one is selected.
+    double dwdr_over_r_branchless(double r2) const {
+        const double r = std::sqrt(r2);
+        const double q = r * inv_h_;
+        if (kind == KernelKind::CubicSpline) {
+            const double inner = s5_ * (-3.0 + 2.25 * q);
+            const double t = 2.0 - q;
+            const double outer = s4_ * -0.75 * t * t / r;
+            return q < 1.0 ? inner : outer;
+        }
+        const double t = 1.0 - 0.5 * q;
+        return s5_ * -5.0 * t * t * t;
+    }
+
 private:
     double inv_h_, s3_, s4_, s5_;  // 1/h and the normalisation over h^3, h^4, h^5
 };

@@ -9,33 +9,40 @@ namespace fragsph {
 
 namespace {
 
-/// Pass 1 for particle i.
+/// Pass 1 for particle i. The loop is written for SIMD (branch-free kernel, scalar accumulators): the
+/// reduction's lane order is fixed by the compiled vector width, not by the thread count.
 inline void gradient_kernel(Particles& P, const NeighborList& nl, const SphParams& sp, PassWorkspace& ws,
                             std::size_t i) {
     const double support2 = sp.kernel.support() * sp.kernel.support();
     const GradientNode* nodes = ws.grad.data();
-    const GradientNode& me = nodes[i];
-    double b[9] = {0, 0, 0, 0, 0, 0, 0, 0, 0}, a[9] = {0, 0, 0, 0, 0, 0, 0, 0, 0};
-    for (std::uint32_t s = nl.offset[i]; s < nl.offset[i + 1]; ++s) {
-        const GradientNode& nb = nodes[nl.index[s]];
+    const std::uint32_t* idx = nl.index.data();
+    double* pair_f = ws.pair_f.data();
+    const Kernel kern = sp.kernel;
+    const GradientNode me = nodes[i];
+    double b0 = 0, b1 = 0, b2 = 0, b3 = 0, b4 = 0, b5 = 0;  // B is symmetric: sum V_j f d (x) d
+    double a0 = 0, a1 = 0, a2 = 0, a3 = 0, a4 = 0, a5 = 0, a6 = 0, a7 = 0, a8 = 0;
+    const std::uint32_t s0 = nl.offset[i], s1 = nl.offset[i + 1];
+#pragma omp simd reduction(+ : b0, b1, b2, b3, b4, b5, a0, a1, a2, a3, a4, a5, a6, a7, a8)
+    for (std::uint32_t s = s0; s < s1; ++s) {
+        const GradientNode& nb = nodes[idx[s]];
         const double dx = me.x - nb.x, dy = me.y - nb.y, dz = me.z - nb.z;
         const double r2 = dx * dx + dy * dy + dz * dz;
-        double f = 0.0;
-        if (r2 < support2) f = sp.kernel.dwdr_over_r(std::sqrt(r2));  // lists carry a skin beyond the support
-        ws.pair_f[s] = f;
+        // Lists carry a skin beyond the support: those pairs get f = 0.
+        const double f = r2 < support2 ? kern.dwdr_over_r_branchless(r2) : 0.0;
+        pair_f[s] = f;
         const double fv = nb.vol * f;
         const double gx = dx * fv, gy = dy * fv, gz = dz * fv;  // V_j grad_i W_ij
         const double dvx = nb.vx - me.vx, dvy = nb.vy - me.vy, dvz = nb.vz - me.vz;
         // B += (r_j - r_i) (x) g,  A += (v_j - v_i) (x) g
-        b[0] -= dx * gx, b[1] -= dx * gy, b[2] -= dx * gz;
-        b[3] -= dy * gx, b[4] -= dy * gy, b[5] -= dy * gz;
-        b[6] -= dz * gx, b[7] -= dz * gy, b[8] -= dz * gz;
-        a[0] += dvx * gx, a[1] += dvx * gy, a[2] += dvx * gz;
-        a[3] += dvy * gx, a[4] += dvy * gy, a[5] += dvy * gz;
-        a[6] += dvz * gx, a[7] += dvz * gy, a[8] += dvz * gz;
+        b0 -= dx * gx, b1 -= dx * gy, b2 -= dx * gz;
+        b3 -= dy * gy, b4 -= dy * gz, b5 -= dz * gz;
+        a0 += dvx * gx, a1 += dvx * gy, a2 += dvx * gz;
+        a3 += dvy * gx, a4 += dvy * gy, a5 += dvy * gz;
+        a6 += dvz * gx, a7 += dvz * gy, a8 += dvz * gz;
     }
-    const Mat3 B = Eigen::Map<const Eigen::Matrix<double, 3, 3, Eigen::RowMajor>>(b);
-    const Mat3 A = Eigen::Map<const Eigen::Matrix<double, 3, 3, Eigen::RowMajor>>(a);
+    Mat3 B, A;
+    B << b0, b1, b2, b1, b3, b4, b2, b4, b5;
+    A << a0, a1, a2, a3, a4, a5, a6, a7, a8;
     Mat3 C = Mat3::Identity();
     if (sp.corrected) {
         const double fill = B.trace() / 3.0;

@@ -35,32 +35,7 @@ Propagator::Propagator(PropagatorConfig cfg, Particles initial)
 }
 
 bool Propagator::lists_stale() const {
-    if (!built_) return true;
-    const std::size_t n = P_.n_real;
-    // Pair distances are invariant under a common translation u: |d_i - d_j| <= |d_i - u| + |d_j - u|.
-    Vec3 u = Vec3::Zero();
-    for (std::size_t i = 0; i < n; ++i)
-        u += Vec3(P_.r.x[i] - r_build_.x[i], P_.r.y[i] - r_build_.y[i], P_.r.z[i] - r_build_.z[i]);
-    u /= static_cast<double>(n);
-    double dr = 0.0, dg = 0.0;  // largest displacement relative to u, of reals and of ghosts (mirrored)
-    double da = 0.0;            // largest absolute displacement: a particle farther than the reach at build
-                                // has no ghost, and needs none until it has moved by the skin
-#pragma omp parallel for reduction(max : dr, da) schedule(static)
-    for (std::size_t i = 0; i < n; ++i) {
-        const Vec3 d(P_.r.x[i] - r_build_.x[i], P_.r.y[i] - r_build_.y[i], P_.r.z[i] - r_build_.z[i]);
-        dr = std::max(dr, (d - u).norm());
-        da = std::max(da, d.norm());
-    }
-    for (std::size_t k = 0; k < P_.n_ghost(); ++k) {
-        const std::size_t s = P_.ghost_src[k];
-        const unsigned f = P_.ghost_flip[k];
-        const Vec3 d(flip_sign(f, 0) * (P_.r.x[s] - r_build_.x[s]),
-                     flip_sign(f, 1) * (P_.r.y[s] - r_build_.y[s]),
-                     flip_sign(f, 2) * (P_.r.z[s] - r_build_.z[s]));
-        dg = std::max(dg, (d - u).norm());
-    }
-    const double skin = cfg_.sph.skin * cfg_.sph.kernel.support();
-    return dr + std::max(dr, dg) >= skin || (!cfg_.planes.empty() && da >= skin);
+    return !built_ || guard_.stale(P_, cfg_.planes, cfg_.sph.kernel.support());
 }
 
 void Propagator::rebuild_lists() {
@@ -72,7 +47,7 @@ void Propagator::rebuild_lists() {
     auto s = timers_.scope(Phase::Neighbors);
     grid_.build(P_.r.x, P_.r.y, P_.r.z, reach);
     nl_.build(P_, grid_, reach);
-    copy_real(r_build_, P_.r, P_.n_real);
+    guard_.reset(P_, cfg_.planes, reach);
     built_ = true;
     ++rebuilds_;
 }

@@ -20,6 +20,7 @@
 #include "physics/material.hpp"
 #include "physics/sph_passes.hpp"
 #include "physics/symmetry_planes.hpp"
+#include "solver/list_guard.hpp"
 #include "solver/timers.hpp"
 
 namespace fragsph {
@@ -70,7 +71,7 @@ private:
     NeighborList nl_;
     std::vector<double> mu_max_;
     PassWorkspace ws_;
-    VecField r_build_;  // real positions at the last list build
+    ListGuard guard_;  // decides when the lists must be rebuilt
     bool built_ = false;
     long rebuilds_ = 0;
     Timers timers_;

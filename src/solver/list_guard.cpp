@@ -1,0 +1,141 @@
+/** @file
+ *  @brief The local neighbour-list validity test. */
+#include "solver/list_guard.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <numeric>
+#include <unordered_map>
+
+namespace fragsph {
+
+namespace {
+struct CellCoord {
+    std::int64_t x, y, z;
+};
+std::uint64_t pack(std::int64_t x, std::int64_t y, std::int64_t z) {
+    constexpr std::int64_t bias = 1 << 20;  // 21 bits per axis: +-1e6 cells
+    return (static_cast<std::uint64_t>(x + bias) << 42) | (static_cast<std::uint64_t>(y + bias) << 21) |
+           static_cast<std::uint64_t>(z + bias);
+}
+double axis_coord(const Particles& P, int axis, std::size_t i) {
+    return axis == 0 ? P.r.x[i] : (axis == 1 ? P.r.y[i] : P.r.z[i]);
+}
+}  // namespace
+
+void ListGuard::reset(const Particles& P, const std::vector<SymmetryPlane>& planes, double reach) {
+    reach_ = reach;
+    const std::size_t n = P.n_real, nt = P.size();
+    x0_.assign(P.r.x.begin(), P.r.x.begin() + static_cast<std::ptrdiff_t>(n));
+    y0_.assign(P.r.y.begin(), P.r.y.begin() + static_cast<std::ptrdiff_t>(n));
+    z0_.assign(P.r.z.begin(), P.r.z.begin() + static_cast<std::ptrdiff_t>(n));
+    plane_mask_.assign(n, 0);
+    for (std::size_t i = 0; i < n; ++i)
+        for (std::size_t q = 0; q < planes.size(); ++q)
+            if (std::abs(axis_coord(P, planes[q].axis, i) - planes[q].position) < reach)
+                plane_mask_[i] |= static_cast<std::uint8_t>(1u << q);
+
+    // Cells of the build positions, numbered in order of first appearance (deterministic).
+    std::unordered_map<std::uint64_t, std::uint32_t> index;
+    std::vector<CellCoord> coords;
+    std::vector<std::uint32_t> cell_of(nt);
+    for (std::size_t p = 0; p < nt; ++p) {
+        const CellCoord c{static_cast<std::int64_t>(std::floor(P.r.x[p] / reach)),
+                          static_cast<std::int64_t>(std::floor(P.r.y[p] / reach)),
+                          static_cast<std::int64_t>(std::floor(P.r.z[p] / reach))};
+        const auto [it, fresh] =
+            index.try_emplace(pack(c.x, c.y, c.z), static_cast<std::uint32_t>(coords.size()));
+        if (fresh) coords.push_back(c);
+        cell_of[p] = it->second;
+    }
+    const std::size_t nc = coords.size();
+    cell_start_.assign(nc + 1, 0);
+    for (std::size_t p = 0; p < nt; ++p) ++cell_start_[cell_of[p] + 1];
+    std::partial_sum(cell_start_.begin(), cell_start_.end(), cell_start_.begin());
+    members_.resize(nt);
+    std::vector<std::uint32_t> fill(cell_start_.begin(), cell_start_.end() - 1);
+    for (std::size_t p = 0; p < nt; ++p) members_[fill[cell_of[p]]++] = static_cast<std::uint32_t>(p);
+
+    pair_start_.assign(nc + 1, 0);
+    near_.clear();
+    for (std::size_t c = 0; c < nc; ++c) {
+        for (int dx = -2; dx <= 2; ++dx)
+            for (int dy = -2; dy <= 2; ++dy)
+                for (int dz = -2; dz <= 2; ++dz) {
+                    const auto it = index.find(pack(coords[c].x + dx, coords[c].y + dy, coords[c].z + dz));
+                    if (it == index.end() || it->second <= c) continue;
+                    near_.push_back(it->second);
+                }
+        pair_start_[c + 1] = static_cast<std::uint32_t>(near_.size());
+    }
+    mx_.resize(nc), my_.resize(nc), mz_.resize(nc), spread_.resize(nc);
+}
+
+bool ListGuard::stale(const Particles& P, const std::vector<SymmetryPlane>& planes, double support) const {
+    const std::size_t n = P.n_real, nc = mx_.size();
+    if (x0_.size() != n) return true;
+    bool missing_ghost = false;
+    if (!planes.empty()) {
+#pragma omp parallel for reduction(|| : missing_ghost) schedule(static)
+        for (std::size_t i = 0; i < n; ++i)
+            for (std::size_t q = 0; q < planes.size(); ++q)
+                if (!((plane_mask_[i] >> q) & 1u) &&
+                    std::abs(axis_coord(P, planes[q].axis, i) - planes[q].position) < support)
+                    missing_ghost = true;
+    }
+    if (missing_ghost) return true;
+
+    auto displacement = [&](std::uint32_t p, double& dx, double& dy, double& dz) {
+        std::size_t s = p;
+        unsigned flip = 0;
+        if (p >= n) s = P.ghost_src[p - n], flip = P.ghost_flip[p - n];
+        dx = flip_sign(flip, 0) * (P.r.x[s] - x0_[s]);
+        dy = flip_sign(flip, 1) * (P.r.y[s] - y0_[s]);
+        dz = flip_sign(flip, 2) * (P.r.z[s] - z0_[s]);
+    };
+    double spread_max = 0.0;
+#pragma omp parallel for reduction(max : spread_max) schedule(static)
+    for (std::size_t c = 0; c < nc; ++c) {
+        double sx = 0, sy = 0, sz = 0, dx, dy, dz;
+        const std::uint32_t lo = cell_start_[c], hi = cell_start_[c + 1];
+        for (std::uint32_t k = lo; k < hi; ++k)
+            displacement(members_[k], dx, dy, dz), sx += dx, sy += dy, sz += dz;
+        const double inv = 1.0 / (hi - lo);
+        mx_[c] = sx * inv, my_[c] = sy * inv, mz_[c] = sz * inv;
+        double r2 = 0.0;
+        for (std::uint32_t k = lo; k < hi; ++k) {
+            displacement(members_[k], dx, dy, dz);
+            dx -= mx_[c], dy -= my_[c], dz -= mz_[c];
+            r2 = std::max(r2, dx * dx + dy * dy + dz * dz);
+        }
+        spread_[c] = std::sqrt(r2);
+        spread_max = std::max(spread_max, spread_[c]);
+    }
+    // Pairs within a cell and between cells up to two apart.
+    double excess = -reach_;  // largest shortfall of a bound below the support; >= 0 means stale
+    constexpr double big = std::numeric_limits<double>::max();
+    double lo_x = big, lo_y = big, lo_z = big, hi_x = -big, hi_y = -big, hi_z = -big;  // box of the means
+#pragma omp parallel for reduction(max                                                       \
+                                   : excess, hi_x, hi_y, hi_z) reduction(min                 \
+                                                                         : lo_x, lo_y, lo_z) \
+    schedule(static)
+    for (std::size_t c = 0; c < nc; ++c) {
+        excess = std::max(excess, support - (reach_ - 2.0 * spread_[c]));
+        lo_x = std::min(lo_x, mx_[c]), lo_y = std::min(lo_y, my_[c]), lo_z = std::min(lo_z, mz_[c]);
+        hi_x = std::max(hi_x, mx_[c]), hi_y = std::max(hi_y, my_[c]), hi_z = std::max(hi_z, mz_[c]);
+        for (std::uint32_t k = pair_start_[c]; k < pair_start_[c + 1]; ++k) {
+            const std::uint32_t o = near_[k];
+            const double ex = mx_[c] - mx_[o], ey = my_[c] - my_[o], ez = mz_[c] - mz_[o];
+            const double closing = spread_[c] + spread_[o] + std::sqrt(ex * ex + ey * ey + ez * ez);
+            excess = std::max(excess, support - (reach_ - closing));  // two apart: the gap is reach too
+        }
+    }
+    if (excess >= 0.0) return true;
+    // All farther pairs were at least 2 reach apart; |m_c - m_c'| is at most the diagonal of the box.
+    const double box = std::sqrt((hi_x - lo_x) * (hi_x - lo_x) + (hi_y - lo_y) * (hi_y - lo_y) +
+                                 (hi_z - lo_z) * (hi_z - lo_z));
+    return 2.0 * reach_ - 2.0 * spread_max - box < support;
+}
+
+}  // namespace fragsph

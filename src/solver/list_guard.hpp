@@ -1,0 +1,48 @@
+/** @file
+ *  @brief When must the neighbour lists be rebuilt? A local, conservative test.
+ *
+ *  At a build every pair closer than reach = support + skin is listed. A pair (i, j) that is not listed
+ *  was at least max(reach, gap) apart, where gap is the distance between the build cells of i and j
+ *  (cells of edge `reach`: 0 for touching cells, reach for cells two apart, 2 reach beyond). With d the
+ *  displacement since the build, m_c the mean displacement of the points of cell c and R_c the largest
+ *  |d - m_c| in it, the pair is now at least max(reach, gap) - R_c - R_c' - |m_c - m_c'| apart. The lists
+ *  stay valid while that bound is at least the support for every pair of cells up to two apart, and while
+ *  2 reach - 2 max R - (diagonal of the box of all m_c) >= support covers all farther pairs. Ghosts are
+ * points of their own (displaced as the mirror of their source); a particle that had no ghost for a plane at
+ * the build and now comes within the support of it needs one, so that also forces a rebuild.
+ *
+ *  Compared with one global bound on the displacement relative to the mean motion, this keeps the lists
+ *  while a body is compressed against a plane (its ghosts approach its far side at twice the speed, but
+ *  nowhere near it) and while fragments fly apart, and rebuilds only where neighbours really close in. */
+#pragma once
+
+#include <cstdint>
+#include <vector>
+
+#include "core/particles.hpp"
+#include "physics/symmetry_planes.hpp"
+
+namespace fragsph {
+
+class ListGuard {
+public:
+    /// Records the build state: positions of reals, the cell of every point (reals and ghosts), the
+    /// neighbouring cells up to two apart, and which planes each real had a ghost for.
+    void reset(const Particles& P, const std::vector<SymmetryPlane>& planes, double reach);
+
+    /// True once some pair may have come within `support` without being listed.
+    bool stale(const Particles& P, const std::vector<SymmetryPlane>& planes, double support) const;
+
+private:
+    double reach_ = 0.0;
+    std::vector<double> x0_, y0_, z0_;       // real positions at the build
+    std::vector<std::uint8_t> plane_mask_;   // bit q: real i had a ghost for plane q
+    std::vector<std::uint32_t> cell_start_;  // points of cell c: members_[cell_start_[c] ..)
+    std::vector<std::uint32_t> members_;     // point indices grouped by cell
+    std::vector<std::uint32_t> pair_start_;  // cells near c (c' > c): near_[pair_start_[c] ..)
+    std::vector<std::uint32_t> near_;        // neighbouring cell index
+    // Scratch of stale(): per cell mean displacement and spread.
+    mutable std::vector<double> mx_, my_, mz_, spread_;
+};
+
+}  // namespace fragsph

@@ -1,0 +1,116 @@
+/** @file
+ *  @brief The neighbour-list guard: never claims valid lists that miss a pair within the support
+ *  (checked against brute force over random motions, with a symmetry plane), and keeps the lists under
+ *  motions that cannot invalidate them (a rigid translation far beyond the skin). */
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <random>
+
+#include "core/cell_grid.hpp"
+#include "core/neighbor_list.hpp"
+#include "physics/symmetry_planes.hpp"
+#include "solver/list_guard.hpp"
+
+using namespace fragsph;
+
+namespace {
+constexpr double kSupport = 0.2, kReach = 0.22;
+
+Particles cloud(std::size_t n, std::uint64_t seed) {
+    std::mt19937_64 rng(seed);
+    std::uniform_real_distribution<double> u(0.0, 1.0);
+    Particles P;
+    P.resize(n);
+    P.n_real = n;
+    for (std::size_t i = 0; i < n; ++i) P.r.set(i, Vec3(u(rng), u(rng), 0.01 + u(rng)));
+    return P;
+}
+
+struct Built {
+    CellGrid grid;
+    NeighborList nl;
+    ListGuard guard;
+};
+
+void build(Particles& P, const std::vector<SymmetryPlane>& planes, Built& b) {
+    build_ghosts(P, planes, kReach);
+    b.grid.build(P.r.x, P.r.y, P.r.z, kReach);
+    b.nl.build(P, b.grid, kReach);
+    b.guard.reset(P, planes, kReach);
+}
+
+/// Number of real-real and real-ghost pairs within the support that the lists miss, counting also the
+/// ghosts a fresh build would create.
+std::size_t missed_pairs(const Particles& P, const std::vector<SymmetryPlane>& planes,
+                         const NeighborList& nl) {
+    Particles fresh = P;
+    fresh.resize(fresh.n_real);
+    build_ghosts(fresh, planes, kSupport);
+    std::size_t missed = 0;
+    for (std::size_t i = 0; i < P.n_real; ++i) {
+        auto listed = [&](const Vec3& r) {
+            for (std::uint32_t s = nl.offset[i]; s < nl.offset[i + 1]; ++s)
+                if ((P.r.get(nl.index[s]) - r).norm() < 1e-12) return true;
+            return false;
+        };
+        for (std::size_t j = 0; j < fresh.size(); ++j)
+            if (j != i && (fresh.r.get(i) - fresh.r.get(j)).norm() < kSupport && !listed(fresh.r.get(j)))
+                ++missed;
+    }
+    return missed;
+}
+}  // namespace
+
+TEST(ListGuard, NeverKeepsListsThatMissAPair) {
+    const std::vector<SymmetryPlane> planes{{2, 0.0}};
+    std::mt19937_64 rng(11);
+    std::normal_distribution<double> g(0.0, 1.0);
+    int kept = 0, stale = 0;
+    for (int trial = 0; trial < 60; ++trial) {
+        Particles P = cloud(700, 100 + trial);
+        Built b;
+        build(P, planes, b);
+        // A smooth shear and compression toward the plane plus per-particle noise, growing with the trial.
+        const double amp = 0.004 * (trial % 20 + 1);
+        const double shear = g(rng), squeeze = std::abs(g(rng)), noise = 0.2 * std::abs(g(rng));
+        for (std::size_t i = 0; i < P.n_real; ++i) {
+            Vec3 r = P.r.get(i);
+            r.x() += amp * (shear * r.z() + noise * g(rng));
+            r.y() += amp * noise * g(rng);
+            r.z() -= amp * (squeeze * r.z() + noise * g(rng));
+            r.z() = std::max(r.z(), 1e-3);
+            P.r.set(i, r);
+        }
+        update_ghosts(P);
+        if (b.guard.stale(P, planes, kSupport)) {
+            ++stale;
+        } else {
+            ++kept;
+            EXPECT_EQ(missed_pairs(P, planes, b.nl), 0u) << "trial " << trial;
+        }
+    }
+    // Both outcomes occur, so the brute-force check above is exercised and the guard is not trivial.
+    EXPECT_GT(kept, 5);
+    EXPECT_GT(stale, 5);
+}
+
+TEST(ListGuard, RigidTranslationKeepsTheLists) {
+    Particles P = cloud(500, 3);
+    Built b;
+    build(P, {}, b);
+    for (std::size_t i = 0; i < P.n_real; ++i) P.r.set(i, P.r.get(i) + Vec3(3.0, -2.0, 5.0));  // 100 x skin
+    EXPECT_FALSE(b.guard.stale(P, {}, kSupport));
+}
+
+TEST(ListGuard, ParticleNearingAPlaneWithoutAGhostIsStale) {
+    const std::vector<SymmetryPlane> planes{{2, 0.0}};
+    Particles P = cloud(300, 5);
+    for (std::size_t i = 0; i < P.n_real; ++i) P.r.z[i] += 0.5;  // all farther than the reach
+    Built b;
+    build(P, planes, b);
+    ASSERT_EQ(P.n_ghost(), 0u);
+    EXPECT_FALSE(b.guard.stale(P, planes, kSupport));
+    P.r.z[7] = 0.15;  // one particle now within the support of the plane: it needs a ghost
+    EXPECT_TRUE(b.guard.stale(P, planes, kSupport));
+}
