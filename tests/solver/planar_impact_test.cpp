@@ -7,55 +7,13 @@
 
 #include <cmath>
 
-#include "solver/initial_state.hpp"
-#include "solver/propagator.hpp"
-#include "support/deck_run.hpp"
+#include "support/slab.hpp"
 
 using namespace fragsph;
 
 namespace {
-/// Layer-averaged profile of a per-particle quantity against the Lagrangian (initial) x.
-struct Slab {
-    RunConfig cfg;
-    Propagator prop;
-    std::vector<double> X;  // initial x of each particle
-    std::size_t layers;
-
-    explicit Slab(RunConfig c) : cfg(std::move(c)), prop(cfg.prop, make_initial_state(cfg)) {
-        const auto& P = prop.particles();
-        X.assign(P.r.x.begin(), P.r.x.begin() + static_cast<std::ptrdiff_t>(P.n_real));
-        layers = static_cast<std::size_t>(std::lround(cfg.body.length / cfg.body.lattice));
-    }
-    void run_to(double t) {
-        while (prop.time() < t) prop.step();
-    }
-    template <class F>
-    std::vector<double> profile(F&& f) const {
-        std::vector<double> sum(layers, 0.0), cnt(layers, 0.0);
-        const auto& P = prop.particles();
-        for (std::size_t i = 0; i < P.n_real; ++i) {
-            const auto k = static_cast<std::size_t>(X[i] / cfg.body.lattice);
-            sum[k] += f(P, i), cnt[k] += 1.0;
-        }
-        for (std::size_t k = 0; k < layers; ++k) sum[k] /= cnt[k];
-        return sum;
-    }
-    /// Lagrangian position [m] of the outermost crossing of `level` (the front running into the slab).
-    double front(const std::vector<double>& q, double level) const {
-        for (std::size_t k = layers - 1; k > 0; --k)
-            if (q[k - 1] >= level && q[k] < level) {
-                const double a = cfg.body.lattice;
-                return (k - 0.5) * a + a * (q[k - 1] - level) / (q[k - 1] - q[k]);
-            }
-        return 0.0;
-    }
-};
-
-RunConfig slab_config(double V, const std::string& strength, const std::string& length = "10 mm") {
-    return test::config_from(test::example_deck("planar-impact.toml"),
-                             {"impact.velocity=" + std::to_string(V), "material.strength=" + strength,
-                              "output.vtu_every=0", "body.length=" + length});
-}
+using test::Slab;
+using test::slab_config;
 
 double pressure(const Particles& P, std::size_t i) {
     return P.p[i];

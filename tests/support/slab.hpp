@@ -1,0 +1,59 @@
+/** @file
+ *  @brief Test support: the uniaxial-strain slab of examples/planar-impact.toml, stepped in place, with
+ *  layer-averaged profiles against the Lagrangian (initial) position and front location by interpolation. */
+#pragma once
+
+#include <cmath>
+#include <string>
+#include <vector>
+
+#include "solver/initial_state.hpp"
+#include "solver/propagator.hpp"
+#include "support/deck_run.hpp"
+
+namespace fragsph::test {
+
+/// Layer-averaged profile of a per-particle quantity against the Lagrangian (initial) x.
+struct Slab {
+    RunConfig cfg;
+    Propagator prop;
+    std::vector<double> X;  // initial x of each particle
+    std::size_t layers;
+
+    explicit Slab(RunConfig c) : cfg(std::move(c)), prop(cfg.prop, make_initial_state(cfg)) {
+        const auto& P = prop.particles();
+        X.assign(P.r.x.begin(), P.r.x.begin() + static_cast<std::ptrdiff_t>(P.n_real));
+        layers = static_cast<std::size_t>(std::lround(cfg.body.length / cfg.body.lattice));
+    }
+    void run_to(double t) {
+        while (prop.time() < t) prop.step();
+    }
+    template <class F>
+    std::vector<double> profile(F&& f) const {
+        std::vector<double> sum(layers, 0.0), cnt(layers, 0.0);
+        const auto& P = prop.particles();
+        for (std::size_t i = 0; i < P.n_real; ++i) {
+            const auto k = static_cast<std::size_t>(X[i] / cfg.body.lattice);
+            sum[k] += f(P, i), cnt[k] += 1.0;
+        }
+        for (std::size_t k = 0; k < layers; ++k) sum[k] /= cnt[k];
+        return sum;
+    }
+    /// Lagrangian position [m] of the outermost crossing of `level` (the front running into the slab).
+    double front(const std::vector<double>& q, double level) const {
+        for (std::size_t k = layers - 1; k > 0; --k)
+            if (q[k - 1] >= level && q[k] < level) {
+                const double a = cfg.body.lattice;
+                return (k - 0.5) * a + a * (q[k - 1] - level) / (q[k - 1] - q[k]);
+            }
+        return 0.0;
+    }
+};
+
+inline RunConfig slab_config(double V, const std::string& strength, const std::string& length = "10 mm") {
+    return config_from(example_deck("planar-impact.toml"),
+                       {"impact.velocity=" + std::to_string(V), "material.strength=" + strength,
+                        "output.vtu_every=0", "body.length=" + length});
+}
+
+}  // namespace fragsph::test
