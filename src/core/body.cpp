@@ -70,4 +70,21 @@ std::vector<Vec3> make_cylinder(double radius, double length, double a) {
     return pts;
 }
 
+std::vector<Vec3> make_ring(double inner_radius, double outer_radius, double lz, double a) {
+    const long k = static_cast<long>(std::floor(outer_radius / a + kRelTol));
+    const long nz = static_cast<long>(std::floor(lz / a + kRelTol));
+    const double hi = (outer_radius / a) * (outer_radius / a) * (1.0 + kRelTol);
+    const double lo = (inner_radius / a) * (inner_radius / a) * (1.0 - kRelTol);
+    std::vector<Vec3> pts;
+    for (long i = -k; i <= k; ++i)
+        for (long j = -k; j <= k; ++j) {
+            const auto r2 = static_cast<double>(i * i + j * j);
+            if (r2 > hi || r2 < lo) continue;
+            for (long l = 0; l < nz; ++l)
+                pts.emplace_back((static_cast<double>(i + k) + 0.5) * a, static_cast<double>(j) * a,
+                                 (l + 0.5) * a);
+        }
+    return pts;
+}
+
 }  // namespace fragsph

@@ -23,6 +23,11 @@ std::vector<Vec3> make_slab(double lx, double ly, double lz, double a);
 /// sites at ((i + 1/2) a, j a, k a) kept if y^2 + z^2 <= R^2.
 std::vector<Vec3> make_cylinder(double radius, double length, double a);
 
+/// Lattice sites of a ring (annulus) R_in <= r <= R_out in the x-y plane, of thickness lz along z: sites at
+/// (i a, j a) about the centre and ((k + 1/2) a) in z, so that mirror planes at z = 0 and z = lz make it a
+/// slice of an infinitely long tube; shifted so that its lowest particle sits at x = a/2.
+std::vector<Vec3> make_ring(double inner_radius, double outer_radius, double lz, double a);
+
 /// Number of sites of the sphere (cheaper than generating it).
 std::size_t sphere_site_count(double diameter, double a);
 

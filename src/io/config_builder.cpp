@@ -83,13 +83,17 @@ RunConfig build_run_config(Deck& d) {
 
     BodySpec& b = cfg.body;
     const std::string& shape = d.text("body.shape");
-    b.shape = shape == "slab" ? Shape::Slab : shape == "cylinder" ? Shape::Cylinder : Shape::Sphere;
+    b.shape = shape == "slab"       ? Shape::Slab
+              : shape == "cylinder" ? Shape::Cylinder
+              : shape == "ring"     ? Shape::Ring
+                                    : Shape::Sphere;
     b.diameter = d.number("body.diameter");
     b.lattice = d.number("body.lattice");
     b.length = d.number("body.length");
     b.width = d.number("body.width");
     b.height = d.number("body.height");
     b.radius = d.number("body.radius");
+    b.inner_radius = d.number("body.inner_radius");
     b.rotation_axis = d.text("body.rotation_axis")[0] - 'x';
     cfg.seed = static_cast<std::uint64_t>(d.integer("run.seed"));
     if (d.is_word("body.rotation", "random")) {
@@ -104,9 +108,14 @@ RunConfig build_run_config(Deck& d) {
             d.fail(key, fmt::format("{} m is smaller than the lattice period body.lattice = {} m", size, a));
     };
     if (b.shape == Shape::Sphere) need("body.diameter", b.diameter);
-    if (b.shape != Shape::Sphere) need("body.length", b.length);
-    if (b.shape == Shape::Slab) need("body.width", b.width), need("body.height", b.height);
-    if (b.shape == Shape::Cylinder) need("body.radius", b.radius);
+    if (b.shape == Shape::Slab || b.shape == Shape::Cylinder) need("body.length", b.length);
+    if (b.shape == Shape::Slab) need("body.width", b.width);
+    if (b.shape == Shape::Slab || b.shape == Shape::Ring) need("body.height", b.height);
+    if (b.shape == Shape::Cylinder || b.shape == Shape::Ring) need("body.radius", b.radius);
+    if (b.shape == Shape::Ring && b.radius - b.inner_radius < a)
+        d.fail(
+            "body.inner_radius",
+            fmt::format("must be at least one lattice period ({} m) below body.radius = {} m", a, b.radius));
 
     for (const auto& text : d.list("boundary.planes")) {
         try {
@@ -125,6 +134,9 @@ RunConfig build_run_config(Deck& d) {
     sp.av_alpha = d.number("sph.av_alpha");
     sp.av_beta = d.number("sph.av_beta");
     sp.av_eta = d.number("sph.av_eta");
+    sp.art_stress = d.number("sph.artificial_stress");
+    sp.art_stress_n = static_cast<int>(d.integer("sph.artificial_stress_n"));
+    sp.art_stress_dp = a;
     pc.cfl = d.number("sph.cfl");
     sp.skin = d.number("sph.skin");
     cfg.link = d.number("fragments.link");

@@ -47,8 +47,10 @@ const std::vector<KeySpec> kSchema = {
     {"material", "sigma_p", K::Quantity, Dim::Stress, "", 0, 1e12, true, false, "",
      "spall strength (maximum principal stress); may also be set as fracture.sigma_p"},
     // [body]
-    {"body", "shape", K::Choice, Dim::None, "\"sphere\"", -inf, inf, false, false, "sphere|slab|cylinder",
-     "sphere (diameter), slab (length x width x height), cylinder along x (radius, length)"},
+    {"body", "shape", K::Choice, Dim::None, "\"sphere\"", -inf, inf, false, false,
+     "sphere|slab|cylinder|ring",
+     "sphere (diameter), slab (length x width x height), cylinder along x (radius, length), ring in the x-y "
+     "plane (radius, inner_radius, height along z)"},
     {"body", "diameter", K::Quantity, Dim::Length, "\"3 mm\"", 0, 10, true, false, "", "sphere diameter D"},
     {"body", "lattice", K::Quantity, Dim::Length, "\"0.198 mm\"", 0, 1, true, false, "",
      "simple cubic lattice period a"},
@@ -61,8 +63,11 @@ const std::vector<KeySpec> kSchema = {
     {"body", "width", K::Quantity, Dim::Length, "\"1.188 mm\"", 0, 10, true, false, "",
      "slab extent along y"},
     {"body", "height", K::Quantity, Dim::Length, "\"1.188 mm\"", 0, 10, true, false, "",
-     "slab extent along z"},
-    {"body", "radius", K::Quantity, Dim::Length, "\"3.2 mm\"", 0, 10, true, false, "", "cylinder radius"},
+     "slab extent along z; ring thickness along z"},
+    {"body", "radius", K::Quantity, Dim::Length, "\"3.2 mm\"", 0, 10, true, false, "",
+     "cylinder radius; outer radius of a ring"},
+    {"body", "inner_radius", K::Quantity, Dim::Length, "\"3 cm\"", 0, 10, false, false, "",
+     "inner radius of a ring"},
     // [boundary]
     {"boundary", "planes", K::TextList, Dim::Length, "[\"x = 0\"]", -inf, inf, false, false, "",
      "mirror symmetry planes \"<axis> = <position>\"; x = 0 is the impact plane"},
@@ -80,6 +85,11 @@ const std::vector<KeySpec> kSchema = {
     {"sph", "av_beta", K::Quantity, Dim::None, "2.0", 0, 20, false, false, "", "artificial viscosity beta"},
     {"sph", "av_eta", K::Quantity, Dim::None, "0.1", 0, 1, true, false, "",
      "viscosity singularity guard eta/h"},
+    {"sph", "artificial_stress", K::Quantity, Dim::None, "0", 0, 1, false, false, "",
+     "Monaghan's artificial stress epsilon against the tensile instability (0: off; 0.3 in Gray et al. "
+     "2001)"},
+    {"sph", "artificial_stress_n", K::Integer, Dim::None, "4", 1, 8, false, false, "",
+     "exponent n of the artificial-stress weight (W(r)/W(a))^n"},
     {"sph", "gradient_correction", K::Boolean, Dim::None, "true", -inf, inf, false, false, "",
      "corrected kernel gradients (exact linear fields, exact angular momentum)"},
     // [fracture]

@@ -2,6 +2,9 @@
  *  @brief Per-particle kernels of the two SPH passes and their OpenMP drivers. */
 #include "physics/sph_passes.hpp"
 
+#include "physics/symmetry_planes.hpp"
+
+#include <Eigen/Eigenvalues>
 #include <algorithm>
 #include <cmath>
 
@@ -54,8 +57,9 @@ inline void gradient_kernel(Particles& P, const NeighborList& nl, const SphParam
 }
 
 /// Pass 2 for particle i; returns max |mu_ij|.
-inline double force_kernel(Particles& P, const NeighborList& nl, const SphParams& sp, const PassWorkspace& ws,
-                           std::size_t i) {
+template <bool ArtStress>
+double force_kernel(Particles& P, const NeighborList& nl, const SphParams& sp, const PassWorkspace& ws,
+                    std::size_t i) {
     const ForceNode* nodes = ws.force.data();
     const ForceNode& me = nodes[i];
     const double h = sp.kernel.h, eta2 = sp.av_eta * sp.av_eta * h * h;
@@ -63,6 +67,8 @@ inline double force_kernel(Particles& P, const NeighborList& nl, const SphParams
     double fsx = 0.0, fsy = 0.0, fsz = 0.0;  // sum_j V_j (T_i + T_j) grad W
     double fvx = 0.0, fvy = 0.0, fvz = 0.0;  // sum_j m_j Pi_ij grad W
     double heat = 0.0, mu_max = 0.0;
+    double fax = 0.0, fay = 0.0, faz = 0.0;  // sum_j m_j f^n (R_i + R_j) grad W
+    const double w_dp_inv = ArtStress ? 1.0 / sp.kernel.w(sp.art_stress_dp) : 0.0;
     for (std::uint32_t s = nl.offset[i]; s < nl.offset[i + 1]; ++s) {
         const double f = ws.pair_f[s];
         if (f == 0.0) continue;
@@ -87,16 +93,45 @@ inline double force_kernel(Particles& P, const NeighborList& nl, const SphParams
             heat += 0.5 * mPi * (dvx * gx + dvy * gy + dvz * gz);
             mu_max = std::max(mu_max, -mu);
         }
+        if constexpr (ArtStress) {
+            const std::array<double, 6>& Ri = ws.art[i];
+            const std::array<double, 6>& Rj = ws.art[nl.index[s]];
+            double fn = 1.0;
+            const double fw = sp.kernel.w(std::sqrt(dx * dx + dy * dy + dz * dz)) * w_dp_inv;
+            for (int k = 0; k < sp.art_stress_n; ++k) fn *= fw;
+            const double c = nb.mass * fn;
+            const double xx = Ri[0] + Rj[0], xy = Ri[1] + Rj[1], xz = Ri[2] + Rj[2];
+            const double yy = Ri[3] + Rj[3], yz = Ri[4] + Rj[4], zz = Ri[5] + Rj[5];
+            const double ax = c * (xx * gx + xy * gy + xz * gz), ay = c * (xy * gx + yy * gy + yz * gz),
+                         az = c * (xz * gx + yz * gy + zz * gz);
+            fax += ax, fay += ay, faz += az;
+            heat -= 0.5 * (dvx * ax + dvy * ay + dvz * az);  // the work of the pair force, so energy is kept
+        }
     }
     const double inv_rho = 1.0 / me.rho;
-    P.acc.x[i] = fsx * inv_rho - fvx;
-    P.acc.y[i] = fsy * inv_rho - fvy;
-    P.acc.z[i] = fsz * inv_rho - fvz;
+    P.acc.x[i] = fsx * inv_rho - fvx + fax;
+    P.acc.y[i] = fsy * inv_rho - fvy + fay;
+    P.acc.z[i] = fsz * inv_rho - fvz + faz;
     P.de[i] += heat;
     return mu_max;
 }
 
+std::array<double, 6> particle_art_stress(const Particles& P, const SphParams& sp, std::size_t i) {
+    const Mat3 R = artificial_stress(to_mat(P.S.get(i)) - P.p[i] * Mat3::Identity(), P.rho[i], sp.art_stress);
+    return {R(0, 0), R(0, 1), R(0, 2), R(1, 1), R(1, 2), R(2, 2)};
+}
+
 }  // namespace
+
+Mat3 artificial_stress(const Mat3& sigma, double rho, double epsilon) {
+    Eigen::SelfAdjointEigenSolver<Mat3> es;
+    es.computeDirect(sigma);
+    const Vec3 lam = es.eigenvalues();
+    const double scale = -epsilon / (rho * rho);
+    const Vec3 r(scale * std::max(lam[0], 0.0), scale * std::max(lam[1], 0.0), scale * std::max(lam[2], 0.0));
+    const Mat3 Q = es.eigenvectors();
+    return Q * r.asDiagonal() * Q.transpose();
+}
 
 void gradient_pass(Particles& P, const NeighborList& nl, const SphParams& sp, PassWorkspace& ws) {
     const std::size_t n = P.n_real, nt = P.size();
@@ -117,6 +152,7 @@ void force_pass(Particles& P, const NeighborList& nl, const SphParams& sp, PassW
                 std::vector<double>& mu_max) {
     const std::size_t n = P.n_real, nt = P.size();
     ws.force.resize(nt);
+    if (sp.art_stress > 0.0) ws.art.resize(nt);
     mu_max.resize(n);
 #pragma omp parallel
     {
@@ -128,8 +164,24 @@ void force_pass(Particles& P, const NeighborList& nl, const SphParams& sp, PassW
             fn.vol = ws.grad[j].vol, fn.mass = P.mass[j], fn.rho = P.rho[j], fn.cs = P.cs[j];
             for (int c = 0; c < 9; ++c) fn.T[c] = P.T.c[c][j];
         }
+        if (sp.art_stress > 0.0) {
+            // Reals from their stress; ghosts as the mirror image F R F of their source's.
 #pragma omp for schedule(static)
-        for (std::size_t i = 0; i < n; ++i) mu_max[i] = force_kernel(P, nl, sp, ws, i);
+            for (std::size_t i = 0; i < n; ++i) ws.art[i] = particle_art_stress(P, sp, i);
+#pragma omp for schedule(static)
+            for (std::size_t g = n; g < nt; ++g) {
+                const std::array<double, 6>& R = ws.art[P.ghost_src[g - n]];
+                const unsigned f = P.ghost_flip[g - n];
+                ws.art[g] = {
+                    R[0], flip_sign(f, 0) * flip_sign(f, 1) * R[1], flip_sign(f, 0) * flip_sign(f, 2) * R[2],
+                    R[3], flip_sign(f, 1) * flip_sign(f, 2) * R[4], R[5]};
+            }
+#pragma omp for schedule(static)
+            for (std::size_t i = 0; i < n; ++i) mu_max[i] = force_kernel<true>(P, nl, sp, ws, i);
+        } else {
+#pragma omp for schedule(static)
+            for (std::size_t i = 0; i < n; ++i) mu_max[i] = force_kernel<false>(P, nl, sp, ws, i);
+        }
     }
 }
 

@@ -17,6 +17,7 @@
  *  every pair computed in pass 1. */
 #pragma once
 
+#include <array>
 #include <vector>
 
 #include "core/kernel.hpp"
@@ -36,6 +37,12 @@ struct SphParams {
     /// (neighbours on a line or in a plane), or tr(B)/3 below min_fill (a nearly empty neighbourhood).
     double min_isotropy = 0.01;
     double min_fill = 0.1;
+    /// Monaghan's (2000) artificial stress against the tensile instability (Gray, Monaghan & Swift 2001):
+    /// a pair term m_j f^n (R_i + R_j) grad W with f = W(r) / W(dp) and R the tensile principal stresses
+    /// times -art_stress / rho^2. 0 switches it off (the default).
+    double art_stress = 0.0;
+    int art_stress_n = 4;        ///< exponent n
+    double art_stress_dp = 0.0;  ///< initial particle spacing dp [m] (the lattice period)
 };
 
 /// What a neighbour contributes to pass 1: position [m], velocity [m/s], volume m/rho [m^3].
@@ -54,8 +61,14 @@ struct ForceNode {
 struct PassWorkspace {
     std::vector<GradientNode> grad;
     std::vector<ForceNode> force;
+    std::vector<std::array<double, 6>>
+        art;                     ///< artificial stress R (xx, xy, xz, yy, yz, zz) [m^2/s^2 ... / kg]
     std::vector<double> pair_f;  ///< dW/dr / r of every listed pair (0 beyond the support) [1/m^5]
 };
+
+/// Monaghan's artificial stress R = Q diag(-epsilon max(s_k, 0) / rho^2) Q^T of a Cauchy stress with
+/// principal values s_k and axes Q: tension only [Pa m^6/kg^2 = m^2/s^2 per kg/m^3].
+Mat3 artificial_stress(const Mat3& sigma, double rho, double epsilon);
 
 /// Pass 1: fills P.corr and P.L of the real particles, and ws.pair_f.
 void gradient_pass(Particles& P, const NeighborList& nl, const SphParams& sp, PassWorkspace& ws);

@@ -38,6 +38,9 @@ Particles make_initial_state(const RunConfig& cfg) {
         case Shape::Cylinder:
             sites = make_cylinder(b.radius, b.length, b.lattice);
             break;
+        case Shape::Ring:
+            sites = make_ring(b.inner_radius, b.radius, b.height, b.lattice);
+            break;
     }
     return make_particles(sites, b.lattice, cfg.prop.material.rho0, Vec3(-cfg.velocity, 0.0, 0.0));
 }

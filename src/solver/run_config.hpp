@@ -9,7 +9,7 @@
 
 namespace fragsph {
 
-enum class Shape { Sphere, Slab, Cylinder };
+enum class Shape { Sphere, Slab, Cylinder, Ring };
 
 struct BodySpec {
     Shape shape = Shape::Sphere;
@@ -18,9 +18,12 @@ struct BodySpec {
     double rotation = 0.0;                                       ///< lattice rotation [rad]
     int rotation_axis = 0;                                       ///< 0 = x (impact axis), 1 = y, 2 = z
     double length = 10e-3, width = 1.188e-3, height = 1.188e-3;  ///< slab / cylinder [m]
-    double radius = 3.2e-3;                                      ///< cylinder [m]
+    double radius = 3.2e-3;                                      ///< cylinder; outer radius of a ring [m]
+    double inner_radius = 3e-2;                                  ///< ring [m]
     /// Body size along the impact axis [m] (sets the automatic time scales).
-    double extent_x() const { return shape == Shape::Sphere ? diameter : length; }
+    double extent_x() const {
+        return shape == Shape::Sphere ? diameter : shape == Shape::Ring ? 2.0 * radius : length;
+    }
 };
 
 struct StopSpec {

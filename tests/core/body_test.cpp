@@ -55,3 +55,19 @@ TEST(Body, SlabAndCylinderSites) {
     const auto cyl = make_cylinder(2.0, 3.0, 1.0);
     EXPECT_EQ(cyl.size(), 3u * 13u);  // 13 sites with j^2 + k^2 <= 4
 }
+
+TEST(Body, RingSitesFillTheAnnulusAndTouchThePlane) {
+    // Inner radius 3, outer 4 (a = 1): sites with 9 <= i^2 + j^2 <= 16 in each of 2 layers. The count is
+    // about the annulus area pi (16 - 9) = 22 per layer.
+    const auto ring = make_ring(3.0, 4.0, 2.0, 1.0);
+    std::size_t per_layer = 0;
+    for (int i = -4; i <= 4; ++i)
+        for (int j = -4; j <= 4; ++j) per_layer += (i * i + j * j >= 9 && i * i + j * j <= 16) ? 1 : 0;
+    EXPECT_EQ(ring.size(), 2 * per_layer);
+    double xmin = 1e9, zmin = 1e9, zmax = -1e9;
+    for (const auto& p : ring)
+        xmin = std::min(xmin, p.x()), zmin = std::min(zmin, p.z()), zmax = std::max(zmax, p.z());
+    EXPECT_DOUBLE_EQ(xmin, 0.5);  // half a period from the impact plane x = 0
+    EXPECT_DOUBLE_EQ(zmin, 0.5);  // layers at (k + 1/2) a between planes z = 0 and z = 2
+    EXPECT_DOUBLE_EQ(zmax, 1.5);
+}

@@ -84,3 +84,21 @@ TEST(ForcePass, UniformStressGivesNoInteriorForce) {
     // Net force on the body is zero to round-off (pairwise antisymmetry).
     EXPECT_LT(total.norm(), 1e-9 * 1e9 * 1e-6);
 }
+
+// Monaghan (2000): R acts on the tensile principal stresses only, R' = -epsilon sigma' / rho^2, rotated back.
+TEST(ArtificialStress, TensionOnlyInThePrincipalFrame) {
+    const double rho = 2.0, eps = 0.3;
+    // Uniaxial tension along x plus compression along y: only the x part survives.
+    Mat3 s = Mat3::Zero();
+    s(0, 0) = 4.0, s(1, 1) = -3.0;
+    Mat3 R = artificial_stress(s, rho, eps);
+    EXPECT_NEAR(R(0, 0), -eps * 4.0 / (rho * rho), 1e-14);
+    EXPECT_NEAR(R(1, 1), 0.0, 1e-14);
+    EXPECT_NEAR(R(2, 2), 0.0, 1e-14);
+    // The same stress rotated by 30 degrees about z gives the rotated R (frame independence).
+    const Mat3 Q = Eigen::AngleAxisd(M_PI / 6, Vec3::UnitZ()).toRotationMatrix();
+    const Mat3 Rr = artificial_stress(Q * s * Q.transpose(), rho, eps);
+    EXPECT_LT((Rr - Q * R * Q.transpose()).norm(), 1e-13);
+    // Pure compression (pressure): no artificial stress.
+    EXPECT_LT(artificial_stress(-5.0 * Mat3::Identity(), rho, eps).norm(), 1e-15);
+}

@@ -1,12 +1,14 @@
 /** @file
- *  @brief Long physics runs (CTest label "long", not in the default suite; ~2-3 min each on 2 cores):
+ *  @brief Long physics runs (CTest label "long", not in the default suite; ~2-8 min each on 2 cores):
  *  the paper's N = 17269 sphere at 0.6 km/s through its automatic stop. References: energy conservation
  *  of the scheme (1 %), and the census of the 60 us convergence run in docs/physics.md (89 fragments,
- *  largest 0.99143): the automatic stop must give the settled census. */
+ *  largest 0.99143): the automatic stop must give the settled census. Also the Taylor bar at a = 0.4 and
+ *  0.3 mm. */
 #include <gtest/gtest.h>
 
 #include "solver/run_loop.hpp"
 #include "support/deck_run.hpp"
+#include "support/taylor_bar.hpp"
 
 using namespace fragsph;
 
@@ -22,4 +24,28 @@ TEST(Long, PaperSphereN17269SettlesWithEnergyConserved) {
     std::printf("[long] N17269 0.6 km/s: t_end %.2f us, %zu fragments, largest %.5f, dE/E %+.2e, %.1f s\n",
                 r.t_end * 1e6, r.census.n_fragments, r.census.largest_fraction,
                 r.energy_final / r.energy_initial - 1, r.wall_seconds);
+}
+
+// Taylor bar at two resolutions (tests/support/taylor_bar.hpp; references there). Measured: a = 0.4 mm
+// (16 k particles) length 27.14 mm, foot 11.29 mm, peak strain 1.553; a = 0.3 mm (39 k) 26.99 mm,
+// 11.51 mm, 1.704. The length and the peak strain converge toward the references; the foot diameter is
+// resolved to about a/2.
+TEST(Long, TaylorBarAtTwoResolutions) {
+    const double ref_length = 26.54e-3, ref_foot = 11.155e-3, ref_peak = 1.795;
+    double previous_peak_error = 1.0;
+    for (const double a : {0.4e-3, 0.3e-3}) {
+        const TaylorMeasures t = run_taylor_bar(a);
+        std::printf(
+            "[long] Taylor bar a = %.1f mm: length %.2f mm (%+.1f %%), foot %.2f mm (%+.1f %%), peak "
+            "plastic strain %.3f (%+.1f %%)\n",
+            a * 1e3, t.length * 1e3, 100 * (t.length / ref_length - 1), t.foot_diameter * 1e3,
+            100 * (t.foot_diameter / ref_foot - 1), t.peak_plastic_strain,
+            100 * (t.peak_plastic_strain / ref_peak - 1));
+        EXPECT_NEAR(t.length / ref_length, 1.0, 0.03);
+        EXPECT_NEAR(t.foot_diameter / ref_foot, 1.0, 0.05);
+        const double peak_error = std::abs(t.peak_plastic_strain / ref_peak - 1);
+        EXPECT_LT(peak_error, 0.2);
+        EXPECT_LT(peak_error, previous_peak_error);  // converges with resolution
+        previous_peak_error = peak_error;
+    }
 }
