@@ -12,7 +12,7 @@ def main():
     print("| V [km/s] | case | N | M2/M1 / m_tot | largest / m_tot | fragments | t_end [us] | wall [s] |")
     print("|---|---|---|---|---|---|---|---|")
     order = ["baseline", "a_over_1.5", "h1.1", "h1.3", "av_half", "av_1.5x", "wendland", "link1.2", "link2.4",
-             "t_fixed_40us"]
+             "t_end_24us"]
     for vdir in sorted(glob.glob(os.path.join(root, "V*"))):
         V = os.path.basename(vdir)[1:]
         for case in order:

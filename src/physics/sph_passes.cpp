@@ -43,6 +43,15 @@ inline void gradient_kernel(Particles& P, const NeighborList& nl, const SphParam
         a3 += dvy * gx, a4 += dvy * gy, a5 += dvy * gz;
         a6 += dvz * gx, a7 += dvz * gy, a8 += dvz * gz;
     }
+    // Compact the pairs within the support to the front of i's slots (in list order) for pass 2, which then
+    // walks no skin pairs: pair_f and pair_j hold them, pair_n[i] counts them. Branch-free, in place.
+    std::uint32_t k = s0;
+    for (std::uint32_t s = s0; s < s1; ++s) {
+        const double f = pair_f[s];
+        pair_f[k] = f, ws.pair_j[k] = idx[s];
+        k += f != 0.0 ? 1u : 0u;
+    }
+    ws.pair_n[i] = k - s0;
     Mat3 B, A;
     B << b0, b1, b2, b1, b3, b4, b2, b4, b5;
     A << a0, a1, a2, a3, a4, a5, a6, a7, a8;
@@ -69,10 +78,11 @@ double force_kernel(Particles& P, const NeighborList& nl, const SphParams& sp, c
     double heat = 0.0, mu_max = 0.0;
     double fax = 0.0, fay = 0.0, faz = 0.0;  // sum_j m_j f^n (R_i + R_j) grad W
     const double w_dp_inv = ArtStress ? 1.0 / sp.kernel.w(sp.art_stress_dp) : 0.0;
-    for (std::uint32_t s = nl.offset[i]; s < nl.offset[i + 1]; ++s) {
+    const std::uint32_t s0 = nl.offset[i], s1 = s0 + ws.pair_n[i];
+    for (std::uint32_t s = s0; s < s1; ++s) {
         const double f = ws.pair_f[s];
-        if (f == 0.0) continue;
-        const ForceNode& nb = nodes[nl.index[s]];
+        const std::uint32_t j = ws.pair_j[s];
+        const ForceNode& nb = nodes[j];
         const double dx = me.x - nb.x, dy = me.y - nb.y, dz = me.z - nb.z;
         const double gx = dx * f, gy = dy * f, gz = dz * f;
         const double* Ti = me.T;
@@ -95,7 +105,7 @@ double force_kernel(Particles& P, const NeighborList& nl, const SphParams& sp, c
         }
         if constexpr (ArtStress) {
             const std::array<double, 6>& Ri = ws.art[i];
-            const std::array<double, 6>& Rj = ws.art[nl.index[s]];
+            const std::array<double, 6>& Rj = ws.art[j];
             double fn = 1.0;
             const double fw = sp.kernel.w(std::sqrt(dx * dx + dy * dy + dz * dz)) * w_dp_inv;
             for (int k = 0; k < sp.art_stress_n; ++k) fn *= fw;
@@ -137,6 +147,8 @@ void gradient_pass(Particles& P, const NeighborList& nl, const SphParams& sp, Pa
     const std::size_t n = P.n_real, nt = P.size();
     ws.grad.resize(nt);
     ws.pair_f.resize(nl.index.size());
+    ws.pair_j.resize(nl.index.size());
+    ws.pair_n.resize(n);
 #pragma omp parallel
     {
 #pragma omp for schedule(static)

@@ -62,8 +62,12 @@ struct PassWorkspace {
     std::vector<GradientNode> grad;
     std::vector<ForceNode> force;
     std::vector<std::array<double, 6>>
-        art;                     ///< artificial stress R (xx, xy, xz, yy, yz, zz) [m^2/s^2 ... / kg]
-    std::vector<double> pair_f;  ///< dW/dr / r of every listed pair (0 beyond the support) [1/m^5]
+        art;  ///< artificial stress R (xx, xy, xz, yy, yz, zz) [m^2/s^2 ... / kg]
+    /// Pass 1 -> pass 2: the pairs of i within the support, compacted to the front of i's list slots
+    /// (list order kept): kernel factor dW/dr / r [1/m^5], neighbour index, and their count.
+    std::vector<double> pair_f;
+    std::vector<std::uint32_t> pair_j;
+    std::vector<std::uint32_t> pair_n;
 };
 
 /// Monaghan's artificial stress R = Q diag(-epsilon max(s_k, 0) / rho^2) Q^T of a Cauchy stress with
