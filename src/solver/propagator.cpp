@@ -13,10 +13,15 @@
 namespace fragsph {
 
 namespace {
+// Parallel copies: the step-start save moves ~200 B per particle, a serial section worth ~10 % of a
+// 2-thread step otherwise.
 template <class T>
 void copy_real(std::vector<T>& dst, const std::vector<T>& src, std::size_t n) {
     dst.resize(n);
-    std::copy(src.begin(), src.begin() + static_cast<std::ptrdiff_t>(n), dst.begin());
+    const T* from = src.data();
+    T* to = dst.data();
+#pragma omp parallel for schedule(static)
+    for (std::size_t i = 0; i < n; ++i) to[i] = from[i];
 }
 void copy_real(VecField& dst, const VecField& src, std::size_t n) {
     copy_real(dst.x, src.x, n), copy_real(dst.y, src.y, n), copy_real(dst.z, src.z, n);
