@@ -62,32 +62,23 @@ public:
     }
 
     /// dW/dr / r, finite at r -> 0 (the gradient factor: grad W = r_vec * f). Zero beyond the support.
-    double dwdr_over_r(double r) const {
-        const double q = r * inv_h_;
-        if (kind == KernelKind::CubicSpline) {
-            if (q < 1.0) return s5_ * (-3.0 + 2.25 * q);  // q / r = 1/h
-            if (q < 2.0) return s4_ * -0.75 * (2.0 - q) * (2.0 - q) / r;
-            return 0.0;
-        }
-        const double u = 0.5 * q;
-        if (u >= 1.0) return 0.0;
-        const double t = 1.0 - u;
-        return s5_ * -5.0 * t * t * t;  // u / r = 1/(2h)
-    }
-
-    /// dW/dr / r from r^2 without branches, for SIMD loops (0 < r^2 < (2h)^2 assumed; the caller masks the
-    /// rest). Both pieces are evaluated and one is selected.
-    double dwdr_over_r_branchless(double r2) const {
+    /// dW/dr / r at the squared distance r2 [1/m^5], the factor of grad_i W_ij = (r_i - r_j) f; 0 at and
+    /// beyond the support. Branch-free (both spline pieces are evaluated and one selected), so pair loops
+    /// vectorise; at r2 = 0 the inner piece is selected.
+    double grad_factor(double r2) const {
         const double r = std::sqrt(r2);
         const double q = r * inv_h_;
+        double f;
         if (kind == KernelKind::CubicSpline) {
-            const double inner = s5_ * (-3.0 + 2.25 * q);
+            const double inner = s5_ * (-3.0 + 2.25 * q);  // q / r = 1/h
             const double t = 2.0 - q;
             const double outer = s4_ * -0.75 * t * t / r;
-            return q < 1.0 ? inner : outer;
+            f = q < 1.0 ? inner : outer;
+        } else {
+            const double t = 1.0 - 0.5 * q;
+            f = s5_ * -5.0 * t * t * t;  // u / r = 1/(2h)
         }
-        const double t = 1.0 - 0.5 * q;
-        return s5_ * -5.0 * t * t * t;
+        return q < 2.0 ? f : 0.0;
     }
 
 private:

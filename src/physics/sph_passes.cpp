@@ -16,7 +16,6 @@ namespace {
 /// reduction's lane order is fixed by the compiled vector width, not by the thread count.
 inline void gradient_kernel(Particles& P, const NeighborList& nl, const SphParams& sp, PassWorkspace& ws,
                             std::size_t i) {
-    const double support2 = sp.kernel.support() * sp.kernel.support();
     const GradientNode* nodes = ws.grad.data();
     const std::uint32_t* idx = nl.index.data();
     double* pair_f = ws.pair_f.data();
@@ -31,7 +30,7 @@ inline void gradient_kernel(Particles& P, const NeighborList& nl, const SphParam
         const double dx = me.x - nb.x, dy = me.y - nb.y, dz = me.z - nb.z;
         const double r2 = dx * dx + dy * dy + dz * dz;
         // Lists carry a skin beyond the support: those pairs get f = 0.
-        const double f = r2 < support2 ? kern.dwdr_over_r_branchless(r2) : 0.0;
+        const double f = kern.grad_factor(r2);
         pair_f[s] = f;
         const double fv = nb.vol * f;
         const double gx = dx * fv, gy = dy * fv, gz = dz * fv;  // V_j grad_i W_ij

@@ -60,7 +60,8 @@ TEST(Kernel, LatticeSumsAreConsistent) {
                 for (int l = -3; l <= 3; ++l) {
                     const double x = i * a, y = j * a, z = l * a, r = std::sqrt(x * x + y * y + z * z);
                     sumW += a * a * a * k.w(r);
-                    const double f = k.dwdr_over_r(r);  // grad_i W_ij = (r_i - r_j) f, r_j - r_i = (x,y,z)
+                    const double f =
+                        k.grad_factor(r * r);  // grad_i W_ij = (r_i - r_j) f, r_j - r_i = (x,y,z)
                     bxx += a * a * a * x * (-x * f);
                     bxy += a * a * a * x * (-y * f);
                 }
@@ -68,5 +69,17 @@ TEST(Kernel, LatticeSumsAreConsistent) {
         EXPECT_NEAR(sumW, 1.0, 0.025);
         EXPECT_NEAR(bxx, 1.0, 0.025);
         EXPECT_NEAR(bxy, 0.0, 1e-12);
+    }
+}
+
+// The pair factor of the SPH passes equals dW/dr / r inside the support and vanishes at and beyond it.
+TEST(Kernel, GradFactorIsDwdrOverR) {
+    for (auto kind : {KernelKind::CubicSpline, KernelKind::WendlandC2}) {
+        Kernel k{kind, 0.7};
+        for (double r = 0.01; r < 1.4; r += 0.0137)
+            EXPECT_NEAR(k.grad_factor(r * r) * r, k.dwdr(r), 1e-12 * std::abs(k.dwdr(0.7))) << "r = " << r;
+        EXPECT_EQ(k.grad_factor(1.4 * 1.4), 0.0);
+        EXPECT_EQ(k.grad_factor(2.0), 0.0);
+        EXPECT_TRUE(std::isfinite(k.grad_factor(0.0)));
     }
 }
