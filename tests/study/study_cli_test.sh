@@ -6,6 +6,9 @@ bin=$1
 here=$(cd "$(dirname "$0")" && pwd)
 d=$(mktemp -d)
 trap 'rm -rf "$d"' EXIT
+# On a failure say where, and show any run the store recorded as failed (a rare failure under load in CI
+# has been seen at the resume step; this is what it will print).
+trap 'echo "study_cli_test: failed at line $LINENO" >&2; find "$d" -name error.json -exec cat {} + >&2' ERR
 deck() {  # deck NAME [extra study keys]: the tiny study writing into $d/NAME
   mkdir -p "$d/$1"
   sed "s|^\[study\]|[study]\nout = \"$d/$1/out\"|" "$here/tiny.toml" > "$d/$1/tiny.toml"
