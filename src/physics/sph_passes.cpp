@@ -183,9 +183,8 @@ void force_pass(Particles& P, const NeighborList& nl, const SphParams& sp, PassW
             for (std::size_t g = n; g < nt; ++g) {
                 const std::array<double, 6>& R = ws.art[P.ghost_src[g - n]];
                 const unsigned f = P.ghost_flip[g - n];
-                ws.art[g] = {
-                    R[0], flip_sign(f, 0) * flip_sign(f, 1) * R[1], flip_sign(f, 0) * flip_sign(f, 2) * R[2],
-                    R[3], flip_sign(f, 1) * flip_sign(f, 2) * R[4], R[5]};
+                ws.art[g] = {R[0], mirror_sign(f, 0, 1) * R[1], mirror_sign(f, 0, 2) * R[2],
+                             R[3], mirror_sign(f, 1, 2) * R[4], R[5]};
             }
 #pragma omp for schedule(static)
             for (std::size_t i = 0; i < n; ++i) mu_max[i] = force_kernel<true>(P, nl, sp, ws, i);

@@ -82,7 +82,7 @@ void update_ghosts(Particles& P) {
 void sync_ghosts(Particles& P) {
     for_each_ghost(P, [&](std::size_t, std::size_t g, std::size_t s, unsigned flip) {
         for (int c = 0; c < 9; ++c) {
-            const double sign = flip_sign(flip, c / 3) * flip_sign(flip, c % 3);
+            const double sign = mirror_sign(flip, c / 3, c % 3);
             P.T.c[c][g] = sign * P.T.c[c][s];
         }
         P.cs[g] = P.cs[s];

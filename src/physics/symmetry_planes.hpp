@@ -33,4 +33,9 @@ inline double flip_sign(unsigned flip, int a) {
     return (flip >> a) & 1u ? -1.0 : 1.0;
 }
 
+/// Sign of the (a, b) component of a tensor mirrored as F X F, F = diag(flip signs).
+inline double mirror_sign(unsigned flip, int a, int b) {
+    return flip_sign(flip, a) * flip_sign(flip, b);
+}
+
 }  // namespace fragsph
