@@ -28,6 +28,17 @@ std::string read_all(const std::string& path) {
     ss << in.rdbuf();
     return ss.str();
 }
+/// A study on the embedded default deck that already has a store goes on from the default deck the store
+/// was started with (its base.toml), not from this build's. The run keys hash the base text, and a newer
+/// build's default deck lists any key added since: without this, resuming would orphan every finished run.
+/// The stored text names every key with its value, so the resumed runs keep the physics of the finished
+/// ones even where a default has changed since.
+void keep_stored_default_base(StudyConfig& sc) {
+    if (sc.base_origin != "<default deck>") return;
+    const std::string stored = sc.out_dir + "/base.toml";
+    if (!std::filesystem::exists(stored)) return;
+    sc.base_deck_text = read_all(stored), sc.base_origin = stored;
+}
 }  // namespace
 
 int study_command(const StudyCliOptions& o) {
@@ -37,7 +48,8 @@ int study_command(const StudyCliOptions& o) {
         return 0;
     }
     const int code = with_exit_codes([&] {
-        const StudyConfig sc = read_study_deck(o.deck);
+        StudyConfig sc = read_study_deck(o.deck);
+        keep_stored_default_base(sc);
         if (o.plan) {
             print_study_plan(sc);
             return 0;

@@ -13,7 +13,7 @@ deck() {  # deck NAME [extra study keys]: the tiny study writing into $d/NAME
   mkdir -p "$d/$1"
   sed "s|^\[study\]|[study]\nout = \"$d/$1/out\"|" "$here/tiny.toml" > "$d/$1/tiny.toml"
 }
-deck serial; deck jobs; deck mpi; deck killed; deck plan
+deck serial; deck jobs; deck mpi; deck killed; deck plan; deck older
 # --plan validates and prints the plan, runs nothing, writes nothing; on a finished store it counts it.
 "$bin" study "$d/plan/tiny.toml" --plan | grep -q "round 1: .* runs, 0 of them already in"
 [ ! -e "$d/plan/out" ]
@@ -51,3 +51,16 @@ cp "$d/serial/out/study.json" "$d/study.before"
 "$bin" analyze "$d/serial/out" -q > /dev/null
 cmp "$d/study.before" "$d/serial/out/study.json"
 echo "analyze == study"
+# A store started by an older build (its embedded default deck differs, here by a comment line) is
+# resumed from its own base.toml: nothing reruns. Start it on an explicit base, then drop the key.
+"$bin" deck > "$d/older/old_default.toml"
+echo "# an older build's default deck" >> "$d/older/old_default.toml"
+sed "s|^\[study\]|[study]\nbase = \"old_default.toml\"|" "$d/older/tiny.toml" > "$d/older/with_base.toml"
+"$bin" study "$d/older/with_base.toml" -q > /dev/null
+cp "$d/older/out/study.json" "$d/older.before"
+"$bin" study "$d/older/tiny.toml" --plan | grep -Eq "round 1: ([0-9]+) runs, \1 of them already in"
+runs_before=$(find "$d/older/out/runs" -mindepth 1 -maxdepth 1 | wc -l)
+"$bin" study "$d/older/tiny.toml" -q > /dev/null
+[ "$(find "$d/older/out/runs" -mindepth 1 -maxdepth 1 | wc -l)" -eq "$runs_before" ]
+cmp "$d/older.before" "$d/older/out/study.json"
+echo "a store from an older default deck resumed: nothing rerun"
