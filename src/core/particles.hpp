@@ -63,6 +63,7 @@ struct Particles {
     std::vector<double> eps_p;      ///< equivalent plastic strain [-]
     std::vector<uint8_t> failed;    ///< 1 once the particle has fractured (permanent)
     std::vector<uint8_t> released;  ///< 1 while the particle has let go of the contact planes
+    VecField hourglass_acc;  ///< accumulated hourglass-penalty acceleration [m/s^2], reals; empty if off
 
     // --- derived each evaluation ---
     std::vector<double> p;         ///< pressure [Pa] (failed particles: >= 0)

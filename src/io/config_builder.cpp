@@ -147,6 +147,7 @@ RunConfig build_run_config(Deck& d) {
     sp.av_eta = d.number("sph.av_eta");
     sp.art_stress = d.number("sph.artificial_stress");
     sp.art_stress_n = static_cast<int>(d.integer("sph.artificial_stress_n"));
+    sp.hourglass = d.number("sph.hourglass");
     sp.dp = a;
     pc.cfl = d.number("sph.cfl");
     sp.skin = d.number("sph.skin");

@@ -93,6 +93,8 @@ const std::vector<KeySpec> kSchema = {
      "2001)"},
     {"sph", "artificial_stress_n", K::Integer, Dim::None, "4", 1, 8, false, false, "",
      "exponent n of the artificial-stress weight (W(r)/W(a))^n"},
+    {"sph", "hourglass", K::Quantity, Dim::None, "0", 0, 100, false, false, "",
+     "hourglass penalty factor xi (Zhang, Wu, Lourenco & Hu 2024; 0: off)"},
     {"sph", "gradient_correction", K::Boolean, Dim::None, "true", -inf, inf, false, false, "",
      "corrected kernel gradients (exact linear fields, exact angular momentum)"},
     // [fracture]

@@ -67,10 +67,11 @@ inline void gradient_kernel(Particles& P, const NeighborList& nl, const SphParam
     P.L.set(i, A * C.transpose());
 }
 
-/// Pass 2 for particle i; returns max |mu_ij|.
-template <bool ArtStress>
+/// Pass 2 for particle i; returns max |mu_ij|. With Hourglass, adds penalty_step times the hourglass
+/// penalty sum to P.hourglass_acc[i] first (SphParams::hourglass).
+template <bool ArtStress, bool Hourglass>
 double force_kernel(Particles& P, const NeighborList& nl, const SphParams& sp, const PassWorkspace& ws,
-                    std::size_t i) {
+                    std::size_t i, double penalty_step) {
     const ForceNode* nodes = ws.force.data();
     const ForceNode& me = nodes[i];
     const double h = sp.kernel.h, eta2 = sp.av_eta * sp.av_eta * h * h;
@@ -78,7 +79,9 @@ double force_kernel(Particles& P, const NeighborList& nl, const SphParams& sp, c
     double fsx = 0.0, fsy = 0.0, fsz = 0.0;  // sum_j V_j (T_i + T_j) grad W
     double fvx = 0.0, fvy = 0.0, fvz = 0.0;  // sum_j m_j Pi_ij grad W
     double heat = 0.0, mu_max = 0.0;
-    double fax = 0.0, fay = 0.0, faz = 0.0;  // sum_j m_j f^n (R_i + R_j) grad W
+    double fax = 0.0, fay = 0.0, faz = 0.0;                    // sum_j m_j f^n (R_i + R_j) grad W
+    double hgx = 0.0, hgy = 0.0, hgz = 0.0;                    // sum_j w_ij V_j f e_ij (hourglass penalty)
+    const double w_i = Hourglass && !P.failed[i] ? 0.5 : 0.0;  // a spalled particle carries no shear
     const double w_dp_inv = ArtStress ? 1.0 / sp.kernel.w(sp.dp) : 0.0;
     const std::uint32_t s0 = nl.offset[i], s1 = s0 + ws.pair_n[i];
     for (std::uint32_t s = s0; s < s1; ++s) {
@@ -119,11 +122,29 @@ double force_kernel(Particles& P, const NeighborList& nl, const SphParams& sp, c
             fax += ax, fay += ay, faz += az;
             heat -= 0.5 * (dvx * ax + dvy * ay + dvz * az);  // the work of the pair force, so energy is kept
         }
+        if constexpr (Hourglass) {
+            // e_ij = v_ij - (L_i + L_j)/2 r_ij: what the two velocity gradients do not predict.
+            double e[3];
+            const double d[3] = {dx, dy, dz}, dv[3] = {dvx, dvy, dvz};
+            for (int a = 0; a < 3; ++a) {
+                double pred = 0.0;
+                for (int b = 0; b < 3; ++b) pred += (P.L.c[3 * a + b][i] + P.L.c[3 * a + b][j]) * d[b];
+                e[a] = dv[a] - 0.5 * pred;
+            }
+            const double w = (w_i + (P.failed[j] ? 0.0 : 0.5)) * v * f;
+            hgx += w * e[0], hgy += w * e[1], hgz += w * e[2];
+        }
     }
     const double inv_rho = 1.0 / me.rho;
     P.acc.x[i] = fsx * inv_rho - fvx + fax;
     P.acc.y[i] = fsy * inv_rho - fvy + fay;
     P.acc.z[i] = fsz * inv_rho - fvz + faz;
+    if constexpr (Hourglass) {
+        VecField& hg = P.hourglass_acc;
+        const double c = penalty_step * inv_rho;
+        hg.x[i] += c * hgx, hg.y[i] += c * hgy, hg.z[i] += c * hgz;
+        P.acc.x[i] += hg.x[i], P.acc.y[i] += hg.y[i], P.acc.z[i] += hg.z[i];
+    }
     P.de[i] += heat;
     return mu_max;
 }
@@ -138,6 +159,21 @@ double contact_code(const Particles& P, std::size_t j) {
 std::array<double, 6> particle_art_stress(const Particles& P, const SphParams& sp, std::size_t i) {
     const Mat3 R = artificial_stress(to_mat(P.S.get(i)) - P.p[i] * Mat3::Identity(), P.rho[i], sp.art_stress);
     return {R(0, 0), R(0, 1), R(0, 2), R(1, 1), R(1, 2), R(2, 2)};
+}
+
+/// The pass-2 loop over the reals (inside a parallel region), with or without the hourglass penalty.
+template <bool ArtStress>
+void run_force_kernels(Particles& P, const NeighborList& nl, const SphParams& sp, const PassWorkspace& ws,
+                       std::vector<double>& mu_max, double penalty_step) {
+    const std::size_t n = P.n_real;
+    if (sp.hourglass > 0.0) {
+#pragma omp for schedule(static)
+        for (std::size_t i = 0; i < n; ++i)
+            mu_max[i] = force_kernel<ArtStress, true>(P, nl, sp, ws, i, penalty_step);
+    } else {
+#pragma omp for schedule(static)
+        for (std::size_t i = 0; i < n; ++i) mu_max[i] = force_kernel<ArtStress, false>(P, nl, sp, ws, i, 0.0);
+    }
 }
 
 }  // namespace
@@ -177,11 +213,12 @@ void gradient_pass(Particles& P, const NeighborList& nl, const SphParams& sp, Pa
 }
 
 void force_pass(Particles& P, const NeighborList& nl, const SphParams& sp, PassWorkspace& ws,
-                std::vector<double>& mu_max) {
+                std::vector<double>& mu_max, double penalty_step) {
     const std::size_t n = P.n_real, nt = P.size();
     ws.force.resize(nt);
     if (sp.art_stress > 0.0) ws.art.resize(nt);
     mu_max.resize(n);
+    if (sp.hourglass > 0.0 && P.hourglass_acc.x.size() != n) P.hourglass_acc.resize(n);  // zero at the start
 #pragma omp parallel
     {
 #pragma omp for schedule(static)
@@ -203,11 +240,9 @@ void force_pass(Particles& P, const NeighborList& nl, const SphParams& sp, PassW
                 ws.art[g] = {R[0], mirror_sign(f, 0, 1) * R[1], mirror_sign(f, 0, 2) * R[2],
                              R[3], mirror_sign(f, 1, 2) * R[4], R[5]};
             }
-#pragma omp for schedule(static)
-            for (std::size_t i = 0; i < n; ++i) mu_max[i] = force_kernel<true>(P, nl, sp, ws, i);
+            run_force_kernels<true>(P, nl, sp, ws, mu_max, penalty_step);
         } else {
-#pragma omp for schedule(static)
-            for (std::size_t i = 0; i < n; ++i) mu_max[i] = force_kernel<false>(P, nl, sp, ws, i);
+            run_force_kernels<false>(P, nl, sp, ws, mu_max, penalty_step);
         }
     }
 }

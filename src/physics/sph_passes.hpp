@@ -47,6 +47,12 @@ struct SphParams {
     /// and a ghost g across such a plane by holds(i) holds(source of g), so that a particle that has let go
     /// of the plane (Particles::released) neither sees nor is seen by the mirror body.
     bool contact = false;
+    /// Hourglass penalty factor xi of Zhang, Wu, Lourenco & Hu (2024): each step adds to every particle's
+    /// accumulated penalty acceleration xi G dt sum_j V_j (dW/dr / r) e_ij / rho_i, where
+    /// e_ij = v_ij - (L_i + L_j)/2 r_ij is the part of the pair's relative velocity that the velocity
+    /// gradients do not predict (zero for linear fields). Summed over the steps it is a stiffness on the
+    /// zigzag (zero-energy) displacement. 0 switches it off (the default).
+    double hourglass = 0.0;
 };
 
 /// What a neighbour contributes to pass 1: position [m], velocity [m/s], volume m/rho [m^3], and (with
@@ -85,8 +91,10 @@ void gradient_pass(Particles& P, const NeighborList& nl, const SphParams& sp, Pa
 
 /// Pass 2: fills P.acc and adds the viscous heating to P.de of the real particles; mu_max[i] receives
 /// max_j |mu_ij| [m/s] for the viscous time-step limit. Reads P.T, P.cs, P.rho, P.v of reals and ghosts and
-/// ws.pair_f from pass 1 on the same positions.
+/// ws.pair_f from pass 1 on the same positions. With sp.hourglass > 0 it also adds xi G dt times the
+/// penalty sum to P.hourglass_acc (G the shear modulus, dt the step being taken: penalty_step = xi G dt)
+/// and adds P.hourglass_acc to P.acc; it then reads P.L of the ghosts too (sync_ghosts with the gradient).
 void force_pass(Particles& P, const NeighborList& nl, const SphParams& sp, PassWorkspace& ws,
-                std::vector<double>& mu_max);
+                std::vector<double>& mu_max, double penalty_step = 0.0);
 
 }  // namespace fragsph

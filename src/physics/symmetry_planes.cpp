@@ -83,11 +83,12 @@ void update_ghosts(Particles& P) {
     });
 }
 
-void sync_ghosts(Particles& P) {
+void sync_ghosts(Particles& P, bool velocity_gradient) {
     for_each_ghost(P, [&](std::size_t, std::size_t g, std::size_t s, unsigned flip) {
         for (int c = 0; c < 9; ++c) {
             const double sign = mirror_sign(flip, c / 3, c % 3);
             P.T.c[c][g] = sign * P.T.c[c][s];
+            if (velocity_gradient) P.L.c[c][g] = sign * P.L.c[c][s];  // dv_a/dx_b flips as s_a s_b
         }
         P.cs[g] = P.cs[s];
         P.p[g] = P.p[s];

@@ -36,8 +36,8 @@ void build_ghosts(Particles& P, const std::vector<SymmetryPlane>& planes, double
 void update_ghosts(Particles& P);
 
 /// Copies to every ghost the fields the force pass reads after the material update (T = sigma C, sound
-/// speed, pressure, failure flag), mirrored.
-void sync_ghosts(Particles& P);
+/// speed, pressure, failure flag), mirrored; with velocity_gradient also L (for the hourglass penalty).
+void sync_ghosts(Particles& P, bool velocity_gradient = false);
 
 /// Sign of a component in axis a of the reflection encoded by flip bits.
 inline double flip_sign(unsigned flip, int a) {

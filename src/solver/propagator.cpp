@@ -58,7 +58,7 @@ void Propagator::rebuild_lists() {
     ++rebuilds_;
 }
 
-void Propagator::evaluate() {
+void Propagator::evaluate(double step_dt) {
     if (lists_stale()) {
         rebuild_lists();
     } else {
@@ -72,11 +72,12 @@ void Propagator::evaluate() {
     {
         auto s = timers_.scope(Phase::Constitutive);
         constitutive_pass(P_, cfg_.material);
-        sync_ghosts(P_);
+        sync_ghosts(P_, cfg_.sph.hourglass > 0.0);
     }
     {
         auto s = timers_.scope(Phase::ForcePass);
-        force_pass(P_, nl_, cfg_.sph, ws_, mu_max_);
+        const double penalty_step = cfg_.sph.hourglass * cfg_.material.shear_modulus() * step_dt;
+        force_pass(P_, nl_, cfg_.sph, ws_, mu_max_, penalty_step);
     }
     dt_ = stable_dt();
 }
@@ -184,7 +185,7 @@ void Propagator::step() {
         save_step_start();
         predict(dt);
     }
-    evaluate();  // rates at the predicted state; sets the next dt_
+    evaluate(dt);  // rates at the predicted state; sets the next dt_
     {
         auto s = timers_.scope(Phase::Integrate);
         correct(dt);

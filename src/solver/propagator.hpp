@@ -56,7 +56,7 @@ public:
     Vec3 angular_momentum() const;   ///< about the origin [kg m^2/s]
 
 private:
-    void evaluate();
+    void evaluate(double step_dt = 0.0);  ///< step_dt: the step being taken (0 at t = 0)
     bool lists_stale() const;  ///< true once particles may have crossed the skin since the last build
     void rebuild_lists();
     void save_step_start();

@@ -3,8 +3,11 @@
  *  the paper's N = 17269 sphere at 0.6 km/s through its automatic stop. References: energy conservation
  *  of the scheme (1 %), and the census of the 60 us convergence run in docs/physics.md (89 fragments,
  *  largest 0.99143): the automatic stop must give the settled census. Also the Taylor bar at a = 0.4 and
- *  0.3 mm. */
+ *  0.3 mm, and the 1 mm rubber ring. */
 #include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cstdio>
 
 #include "solver/run_loop.hpp"
 #include "support/deck_run.hpp"
@@ -48,4 +51,19 @@ TEST(Long, TaylorBarAtTwoResolutions) {
         EXPECT_LT(peak_error, previous_peak_error);  // converges with resolution
         previous_peak_error = peak_error;
     }
+}
+
+// The 1 mm rubber ring (10 particles across; examples/rubber-rings.toml as shipped: contact plane, hourglass
+// penalty 4): one piece at every census to 400 us, leaving the plane. Without the penalty it folds and
+// splits in two, or goes non-finite (docs/verification.md).
+TEST(Long, RubberRingAtOneMillimetreBouncesInOnePiece) {
+    RunObserver quiet;
+    const RunResult r =
+        run_impact(test::config_from(test::example_deck("rubber-rings.toml"), {"output.vtu_every=0"}), quiet);
+    std::size_t most = 0;
+    for (const auto& row : r.history) most = std::max(most, row.census.n_fragments);
+    const double vx = r.catalog.fragments.at(0).velocity.x();
+    std::printf("[rings 1 mm] at most %zu fragment(s), rebound %.1f m/s (approach 237.9)\n", most, vx);
+    EXPECT_EQ(most, 1u);
+    EXPECT_GT(vx, 100.0);
 }
