@@ -82,6 +82,9 @@ double force_kernel(Particles& P, const NeighborList& nl, const SphParams& sp, c
     double fax = 0.0, fay = 0.0, faz = 0.0;                    // sum_j m_j f^n (R_i + R_j) grad W
     double hgx = 0.0, hgy = 0.0, hgz = 0.0;                    // sum_j w_ij V_j f e_ij (hourglass penalty)
     const double w_i = Hourglass && !P.failed[i] ? 0.5 : 0.0;  // a spalled particle carries no shear
+    double Li[9] = {};                                         // L_i, read once (only with Hourglass)
+    if constexpr (Hourglass)
+        for (int c = 0; c < 9; ++c) Li[c] = P.L.c[c][i];
     const double w_dp_inv = ArtStress ? 1.0 / sp.kernel.w(sp.dp) : 0.0;
     const std::uint32_t s0 = nl.offset[i], s1 = s0 + ws.pair_n[i];
     for (std::uint32_t s = s0; s < s1; ++s) {
@@ -128,7 +131,7 @@ double force_kernel(Particles& P, const NeighborList& nl, const SphParams& sp, c
             const double d[3] = {dx, dy, dz}, dv[3] = {dvx, dvy, dvz};
             for (int a = 0; a < 3; ++a) {
                 double pred = 0.0;
-                for (int b = 0; b < 3; ++b) pred += (P.L.c[3 * a + b][i] + P.L.c[3 * a + b][j]) * d[b];
+                for (int b = 0; b < 3; ++b) pred += (Li[3 * a + b] + P.L.c[3 * a + b][j]) * d[b];
                 e[a] = dv[a] - 0.5 * pred;
             }
             const double w = (w_i + (P.failed[j] ? 0.0 : 0.5)) * v * f;
