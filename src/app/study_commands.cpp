@@ -34,7 +34,7 @@ std::string read_all(const std::string& path) {
 /// The stored text names every key with its value, so the resumed runs keep the physics of the finished
 /// ones even where a default has changed since.
 void keep_stored_default_base(StudyConfig& sc) {
-    if (sc.base_origin != "<default deck>") return;
+    if (!sc.base_is_default) return;
     const std::string stored = sc.out_dir + "/base.toml";
     if (!std::filesystem::exists(stored)) return;
     sc.base_deck_text = read_all(stored), sc.base_origin = stored;

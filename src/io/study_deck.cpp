@@ -115,7 +115,7 @@ StudyConfig read_study_deck(const std::string& path, const std::string* base_tex
         bs << bin.rdbuf();
         sc.base_deck_text = bs.str(), sc.base_origin = bp;
     } else {
-        sc.base_deck_text = default_deck_text(), sc.base_origin = "<default deck>";
+        sc.base_deck_text = default_deck_text(), sc.base_origin = "<default deck>", sc.base_is_default = true;
     }
     sc.out_dir = r.get<std::string>("study.out", "out/" + std::filesystem::path(path).stem().string());
     sc.members = static_cast<int>(r.get<std::int64_t>("study.members", 12));

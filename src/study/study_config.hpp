@@ -13,6 +13,7 @@ struct StudyConfig {
     std::string source;             ///< the study deck's path (for messages)
     std::string base_deck_text;     ///< run deck every run starts from
     std::string base_origin;        ///< where it came from
+    bool base_is_default = false;   ///< no study.base: the base is the embedded default deck
     std::vector<std::string> sets;  ///< [set] overrides applied to every run ("key=value")
     std::string out_dir = "out/study";
     std::vector<double> diameters;  ///< [m] (sizes at the base lattice)
