@@ -21,6 +21,9 @@ find_package(OpenMP REQUIRED)
 find_package(MPI COMPONENTS CXX)  # optional: mpirun distribution of studies
 
 add_compile_options(-Wall -Wextra -Wpedantic)
+# sqrt need not set errno (we never read it): GCC then inlines it as one instruction, so the pair loops
+# marked omp simd vectorise. IEEE results are unchanged.
+add_compile_options(-fno-math-errno)
 if(FRAGSPH_NATIVE)
   add_compile_options(-march=native)
 endif()

@@ -39,7 +39,13 @@ void CellGrid::build(std::span<const double> x, std::span<const double> y, std::
         return keys_[a] != keys_[b] ? keys_[a] < keys_[b] : a < b;
     });
     sorted_keys_.resize(n);
-    for (std::size_t s = 0; s < n; ++s) sorted_keys_[s] = keys_[order_[s]];
+    slot_of_.resize(n), sx_.resize(n), sy_.resize(n), sz_.resize(n);
+    for (std::size_t s = 0; s < n; ++s) {
+        const std::uint32_t j = order_[s];
+        sorted_keys_[s] = keys_[j];
+        slot_of_[j] = static_cast<std::uint32_t>(s);
+        sx_[s] = x[j], sy_[s] = y[j], sz_[s] = z[j];
+    }
 
     cell_start_.clear();
     cell_of_.resize(n);

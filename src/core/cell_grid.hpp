@@ -26,6 +26,22 @@ public:
         }
     }
 
+    /// Calls f(j) for every point j != i in the 27 cells around point i's cell with
+    /// (x_i - x_j)^2 + (y_i - y_j)^2 + (z_i - z_j)^2 < r2max, in the same fixed order. It reads the
+    /// coordinates the grid keeps in cell order, so the candidates are scanned contiguously.
+    template <class F>
+    void for_each_within(std::uint32_t i, double r2max, F&& f) const {
+        const std::uint32_t c = cell_of_[i];
+        const double xi = sx_[slot_of_[i]], yi = sy_[slot_of_[i]], zi = sz_[slot_of_[i]];
+        for (int k = 0; k < 9; ++k) {
+            const auto [lo, hi] = ranges_[9 * c + k];
+            for (std::uint32_t s = lo; s < hi; ++s) {
+                const double dx = xi - sx_[s], dy = yi - sy_[s], dz = zi - sz_[s];
+                if (dx * dx + dy * dy + dz * dz < r2max && order_[s] != i) f(order_[s]);
+            }
+        }
+    }
+
     std::size_t n_cells() const { return cell_start_.size() - 1; }
     double cell_size() const { return cell_; }
 
@@ -38,6 +54,8 @@ private:
     std::vector<std::uint64_t> sorted_keys_;  // keys_[order_[s]]
     std::vector<std::uint32_t> cell_start_;   // start in order_ of each distinct cell, plus end
     std::vector<std::uint32_t> cell_of_;      // distinct-cell index of point i
+    std::vector<std::uint32_t> slot_of_;      // position of point i in order_
+    std::vector<double> sx_, sy_, sz_;        // coordinates in order_ (contiguous candidate scans)
     std::vector<std::pair<std::uint32_t, std::uint32_t>> ranges_;  // 9 column ranges per cell
 };
 

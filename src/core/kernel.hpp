@@ -61,25 +61,28 @@ public:
         return s4_ * -10.0 * u * t * t * t;  // d/du[(1-u)^4(1+4u)] = -20u(1-u)^3, times du/dr = 1/(2h)
     }
 
-    /// dW/dr / r, finite at r -> 0 (the gradient factor: grad W = r_vec * f). Zero beyond the support.
-    /// dW/dr / r at the squared distance r2 [1/m^5], the factor of grad_i W_ij = (r_i - r_j) f; 0 at and
-    /// beyond the support. Branch-free (both spline pieces are evaluated and one selected), so pair loops
-    /// vectorise; at r2 = 0 the inner piece is selected.
+    /// dW/dr / r at the squared distance r2 [1/m^5], the factor of grad_i W_ij = (r_i - r_j) f; finite at
+    /// r -> 0, 0 at and beyond the support. Branch-free (both spline pieces are evaluated and one
+    /// selected), so pair loops can vectorise; at r2 = 0 the inner piece is selected.
     double grad_factor(double r2) const {
         const double r = std::sqrt(r2);
         const double q = r * inv_h_;
-        double f;
+        return q < 2.0 ? grad_factor_within(r, q) : 0.0;
+    }
+
+    /// The same factor at distance r and q = r/h with q < 2 (the caller has checked it); nonzero there.
+    double grad_factor_within(double r, double q) const {
         if (kind == KernelKind::CubicSpline) {
             const double inner = s5_ * (-3.0 + 2.25 * q);  // q / r = 1/h
             const double t = 2.0 - q;
             const double outer = s4_ * -0.75 * t * t / r;
-            f = q < 1.0 ? inner : outer;
-        } else {
-            const double t = 1.0 - 0.5 * q;
-            f = s5_ * -5.0 * t * t * t;  // u / r = 1/(2h)
+            return q < 1.0 ? inner : outer;
         }
-        return q < 2.0 ? f : 0.0;
+        const double t = 1.0 - 0.5 * q;
+        return s5_ * -5.0 * t * t * t;  // u / r = 1/(2h)
     }
+
+    double inv_h() const { return inv_h_; }
 
 private:
     double inv_h_, s3_, s4_, s5_;  // 1/h and the normalisation over h^3, h^4, h^5

@@ -1,38 +1,45 @@
 /** @file
- *  @brief Neighbour-list construction: a parallel count pass, a prefix sum, a parallel fill pass. */
+ *  @brief Neighbour-list construction: one parallel scan into per-thread buffers, a prefix sum, a parallel
+ * copy. */
 #include "core/neighbor_list.hpp"
+
+#include <omp.h>
+
+#include <algorithm>
 
 namespace fragsph {
 
 void NeighborList::build(const Particles& P, const CellGrid& grid, double radius) {
     const std::size_t n = P.n_real;
     const double r2max = radius * radius;
-    const double* x = P.r.x.data();
-    const double* y = P.r.y.data();
-    const double* z = P.r.z.data();
     offset.resize(n + 1);
     offset[0] = 0;
-
-    auto visit = [&](std::uint32_t i, auto&& emit) {
-        grid.for_each_candidate(i, [&](std::uint32_t j) {
-            if (j == i) return;
-            const double dx = x[i] - x[j], dy = y[i] - y[j], dz = z[i] - z[j];
-            if (dx * dx + dy * dy + dz * dz < r2max) emit(j);
-        });
-    };
-
-#pragma omp parallel for schedule(static)
-    for (std::size_t i = 0; i < n; ++i) {
-        std::uint32_t c = 0;
-        visit(static_cast<std::uint32_t>(i), [&](std::uint32_t) { ++c; });
-        offset[i + 1] = c;
-    }
-    for (std::size_t i = 0; i < n; ++i) offset[i + 1] += offset[i];
-    index.resize(offset[n]);
-#pragma omp parallel for schedule(static)
-    for (std::size_t i = 0; i < n; ++i) {
-        std::uint32_t s = offset[i];
-        visit(static_cast<std::uint32_t>(i), [&](std::uint32_t j) { index[s++] = j; });
+    // One candidate scan: each thread lists its contiguous block of particles into a buffer, then copies
+    // the block into place after the prefix sum. Thread 0's block starts at 0, so it lists straight into
+    // `index`; the others use buffers kept between builds. The lists are those of a serial build, in the
+    // same order, whatever the thread count.
+#pragma omp parallel
+    {
+        const std::size_t nt = static_cast<std::size_t>(omp_get_num_threads());
+        const std::size_t t = static_cast<std::size_t>(omp_get_thread_num());
+#pragma omp single
+        scratch_.resize(nt);
+        std::vector<std::uint32_t>& buf = t == 0 ? index : scratch_[t];
+        buf.clear();
+        const std::size_t i0 = n * t / nt, i1 = n * (t + 1) / nt;
+        for (std::size_t i = i0; i < i1; ++i) {
+            const std::size_t before = buf.size();
+            grid.for_each_within(static_cast<std::uint32_t>(i), r2max,
+                                 [&](std::uint32_t j) { buf.push_back(j); });
+            offset[i + 1] = static_cast<std::uint32_t>(buf.size() - before);
+        }
+#pragma omp barrier
+#pragma omp single
+        {
+            for (std::size_t i = 0; i < n; ++i) offset[i + 1] += offset[i];
+            index.resize(offset[n]);  // keeps thread 0's block in front
+        }
+        if (t > 0) std::copy(buf.begin(), buf.end(), index.begin() + offset[i0]);
     }
 }
 

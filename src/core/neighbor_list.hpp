@@ -21,6 +21,9 @@ struct NeighborList {
 
     std::size_t count(std::size_t i) const { return offset[i + 1] - offset[i]; }
     double mean_count() const;
+
+private:
+    std::vector<std::vector<std::uint32_t>> scratch_;  // lists of threads 1.. in the last build
 };
 
 }  // namespace fragsph

@@ -12,29 +12,43 @@ namespace fragsph {
 
 namespace {
 
-/// Pass 1 for particle i. The loop is written for SIMD (branch-free kernel, scalar accumulators): the
-/// reduction's lane order is fixed by the compiled vector width, not by the thread count. With Contact, a
-/// pair with a ghost across a contact plane counts only while both ends hold (GradientNode::contact).
+/// Pass 1 for particle i. Pairs in the list's skin (beyond the support) are skipped before the square root
+/// and the division of the kernel factor: they would add exact zeros, so skipping them changes no bit. The
+/// pairs within the support are compacted, in list order, to the front of i's slots for pass 2. With
+/// Contact, a pair with a ghost across a contact plane counts only while both ends hold
+/// (GradientNode::contact).
 template <bool Contact>
 inline void gradient_kernel(Particles& P, const NeighborList& nl, const SphParams& sp, PassWorkspace& ws,
                             std::size_t i) {
     const GradientNode* nodes = ws.grad.data();
     const std::uint32_t* idx = nl.index.data();
     double* pair_f = ws.pair_f.data();
+    std::uint32_t* pair_j = ws.pair_j.data();
     const Kernel kern = sp.kernel;
+    // Beyond this margin sqrt(r2)/h >= 2 whatever the rounding, so the skip is exact.
+    const double skip_r2 = kern.support() * kern.support() * (1.0 + 1e-9);
     const GradientNode me = nodes[i];
     double b0 = 0, b1 = 0, b2 = 0, b3 = 0, b4 = 0, b5 = 0;  // B is symmetric: sum V_j f d (x) d
     double a0 = 0, a1 = 0, a2 = 0, a3 = 0, a4 = 0, a5 = 0, a6 = 0, a7 = 0, a8 = 0;
     const std::uint32_t s0 = nl.offset[i], s1 = nl.offset[i + 1];
-#pragma omp simd reduction(+ : b0, b1, b2, b3, b4, b5, a0, a1, a2, a3, a4, a5, a6, a7, a8)
+    std::uint32_t k = s0;  // next compacted slot
     for (std::uint32_t s = s0; s < s1; ++s) {
-        const GradientNode& nb = nodes[idx[s]];
+        const std::uint32_t j = idx[s];
+        const GradientNode& nb = nodes[j];
         const double dx = me.x - nb.x, dy = me.y - nb.y, dz = me.z - nb.z;
         const double r2 = dx * dx + dy * dy + dz * dz;
-        // Lists carry a skin beyond the support: those pairs get f = 0.
-        double f = kern.grad_factor(r2);
-        if constexpr (Contact) f *= nb.contact >= 2.0 ? 1.0 : nb.contact * (me.contact - 2.0);
-        pair_f[s] = f;
+        if (r2 > skip_r2) continue;  // the skin: grad_factor is 0 here
+        const double r = std::sqrt(r2), q = r * kern.inv_h();
+        if (q >= 2.0) continue;  // within the margin, rare
+        double f = kern.grad_factor_within(r, q);
+        pair_j[k] = j;
+        if constexpr (Contact) {
+            f *= nb.contact >= 2.0 ? 1.0 : nb.contact * (me.contact - 2.0);
+            pair_f[k] = f;
+            k += f != 0.0 ? 1u : 0u;
+        } else {
+            pair_f[k++] = f;  // f != 0 within the support: the slot does not wait for f
+        }
         const double fv = nb.vol * f;
         const double gx = dx * fv, gy = dy * fv, gz = dz * fv;  // V_j grad_i W_ij
         const double dvx = nb.vx - me.vx, dvy = nb.vy - me.vy, dvz = nb.vz - me.vz;
@@ -44,14 +58,6 @@ inline void gradient_kernel(Particles& P, const NeighborList& nl, const SphParam
         a0 += dvx * gx, a1 += dvx * gy, a2 += dvx * gz;
         a3 += dvy * gx, a4 += dvy * gy, a5 += dvy * gz;
         a6 += dvz * gx, a7 += dvz * gy, a8 += dvz * gz;
-    }
-    // Compact the pairs within the support to the front of i's slots (in list order) for pass 2, which then
-    // walks no skin pairs: pair_f and pair_j hold them, pair_n[i] counts them. Branch-free, in place.
-    std::uint32_t k = s0;
-    for (std::uint32_t s = s0; s < s1; ++s) {
-        const double f = pair_f[s];
-        pair_f[k] = f, ws.pair_j[k] = idx[s];
-        k += f != 0.0 ? 1u : 0u;
     }
     ws.pair_n[i] = k - s0;
     Mat3 B, A;

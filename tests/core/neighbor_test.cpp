@@ -2,7 +2,9 @@
  *  @brief Cell list and neighbour lists against brute force. */
 #include <gtest/gtest.h>
 
+#include <omp.h>
 #include <algorithm>
+
 #include <random>
 
 #include "core/cell_grid.hpp"
@@ -33,4 +35,40 @@ TEST(NeighborList, MatchesBruteForceIncludingFarParticles) {
         std::sort(got.begin(), got.end());
         ASSERT_EQ(got, expect) << "particle " << i;
     }
+}
+
+// The build scans in per-thread blocks: the lists (order included) must not depend on the thread count,
+// and a rebuild after the points moved must not keep anything of the last one.
+TEST(NeighborList, SameListsInTheSameOrderWhateverTheThreadCount) {
+    std::mt19937_64 rng(11);
+    std::uniform_real_distribution<double> u(-1.0, 1.0);
+    Particles P;
+    P.resize(1000);
+    P.n_real = 997;  // not a multiple of the thread counts below
+    for (std::size_t i = 0; i < P.size(); ++i) P.r.set(i, Vec3(u(rng), u(rng), u(rng)));
+    const double radius = 0.3;
+    CellGrid g;
+    g.build(P.r.x, P.r.y, P.r.z, radius);
+    auto build_with = [&](int threads) {
+        omp_set_num_threads(threads);
+        NeighborList nl;
+        nl.build(P, g, radius);
+        return nl;
+    };
+    const NeighborList one = build_with(1);
+    for (int t : {2, 3, 7}) {
+        const NeighborList many = build_with(t);
+        EXPECT_EQ(many.offset, one.offset) << t << " threads";
+        EXPECT_EQ(many.index, one.index) << t << " threads";
+    }
+    NeighborList reused = build_with(3);
+    for (std::size_t i = 0; i < P.size(); ++i) P.r.set(i, 0.5 * P.r.get(i));  // denser: longer lists
+    g.build(P.r.x, P.r.y, P.r.z, radius);
+    reused.build(P, g, radius);
+    omp_set_num_threads(1);
+    NeighborList fresh;
+    fresh.build(P, g, radius);
+    EXPECT_EQ(reused.offset, fresh.offset);
+    EXPECT_EQ(reused.index, fresh.index);
+    EXPECT_GT(fresh.mean_count(), one.mean_count());
 }
