@@ -117,7 +117,9 @@ void Propagator::predict(double dt) {
     const std::size_t n = P_.n_real;
     const Material& mat = cfg_.material;
     const double G = mat.shear_modulus();
-#pragma omp parallel for schedule(static)
+    // Round-robin chunks: the plastic returns (the costly part) crowd into the impact zone, which a plain
+    // static split hands to one thread. Each particle is independent, so the result is unchanged.
+#pragma omp parallel for schedule(static, 256)
     for (std::size_t i = 0; i < n; ++i) {
         P_.r.x[i] += dt * v0_.x[i] + 0.5 * dt * dt * a0_.x[i];
         P_.r.y[i] += dt * v0_.y[i] + 0.5 * dt * dt * a0_.y[i];
@@ -143,7 +145,8 @@ void Propagator::correct(double dt) {
     const Material& mat = cfg_.material;
     const double G = mat.shear_modulus();
     const double hdt = 0.5 * dt;
-#pragma omp parallel for schedule(static)
+    // Round-robin chunks, as in predict().
+#pragma omp parallel for schedule(static, 256)
     for (std::size_t i = 0; i < n; ++i) {
         P_.v.x[i] = v0_.x[i] + hdt * (a0_.x[i] + P_.acc.x[i]);
         P_.v.y[i] = v0_.y[i] + hdt * (a0_.y[i] + P_.acc.y[i]);
