@@ -25,6 +25,9 @@ ReturnResult radial_return(const YieldModel& ym, const Sym6& S_trial, double eps
     const double J = std::sqrt(J2x3);
     // Lower bound of the flow stress without a pow: hardening and rate terms only raise it above A theta.
     const double ts = (T - ym.T0) / (ym.Tm - ym.T0);
+    // For m >= 1, ts^m <= ts on [0, 1], so A (1 - ts) is a lower bound of A theta: most heated particles
+    // are elastic and exit here without the pow (the same exit the test against A theta would take).
+    if (ym.m >= 1.0 && J <= ym.A * (1.0 - std::clamp(ts, 0.0, 1.0))) return out;
     const double theta = ts <= 0.0 ? 1.0 : (ts >= 1.0 ? 0.0 : 1.0 - (ym.m == 1.0 ? ts : std::pow(ts, ym.m)));
     if (J <= ym.A * theta) return out;
     // The rate-free yield, a lower bound: as ym.yield(eps_p, 0, T), with the hardening given.

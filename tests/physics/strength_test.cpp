@@ -64,3 +64,25 @@ TEST(RadialReturn, PerfectPlasticityReturnsToA) {
     EXPECT_NEAR(von_mises(r.S), 100e6, 1e-3);
     EXPECT_NEAR(r.deps, (450e6 - 100e6) / (3 * 27.3e9), 1e-15);
 }
+
+// A heated particle with m > 1 (theta = 1 - T*^m): states below A (1 - T*) take the early exit, states
+// between it and the flow stress A theta are elastic too, and a state above it lands on the yield surface.
+// By hand: T = 584 K gives T* = 0.5, theta = 1 - 0.5^1.34 = 0.60498, A theta = 203.88 MPa, A (1 - T*) =
+// 168.5.
+TEST(RadialReturn, HeatedElasticExitsAgreeWithTheFlowStress) {
+    YieldModel y = al_jc();
+    y.m = 1.34;
+    const double G = 27.3e9, dt = 1e-8, T = 584.0;
+    EXPECT_NEAR(y.yield(0.0, 0.0, T), 203.88e6, 0.01e6);
+    for (const double J : {150e6, 190e6, 203e6}) {           // below A (1 - T*); two between it and A theta
+        const Sym6 S{J / 1.5, -J / 3.0, -J / 3.0, 0, 0, 0};  // uniaxial deviator: von Mises = J
+        ASSERT_NEAR(von_mises(S), J, 1e-6 * J);
+        const auto r = radial_return(y, S, 0.0, G, dt, T);
+        EXPECT_EQ(r.S, S) << J;
+        EXPECT_EQ(r.deps, 0.0) << J;
+    }
+    const Sym6 S{250e6 / 1.5, -250e6 / 3.0, -250e6 / 3.0, 0, 0, 0};
+    const auto r = radial_return(y, S, 0.0, G, dt, T);
+    ASSERT_GT(r.deps, 0.0);
+    EXPECT_NEAR(von_mises(r.S), y.yield(r.deps, r.deps / dt, T), 1e-6 * 203.88e6);
+}
