@@ -4,16 +4,24 @@
     python3 tools/plot.py out/quick                  # fig1a fig1b fig1c fig3 into out/quick/figures/
     python3 tools/plot.py out/fig2-a0.198 out/fig2-a0.25 --fig2   # fig2: same N, different (a, D)
     python3 tools/plot.py out/quick --axis K          # M_avr against K = rho0 V^2 / Y0 instead of V
+    python3 tools/plot.py --fig3 out/repro-D3mm out/repro-D4mm out/repro-D5mm --compare tests/study/table2.csv \
+        --out docs/results/repro                     # fig3 over sizes run as separate studies
 
 fig1a: M_avr/m_tot against V (both regimes, bootstrap 95 % bands), one panel per size.
 fig1b: N_avr(m/m_tot) at V_c (log-log); fig1c: N_avr at the hump above V_c.
 fig2:  M_avr/m_tot against V for studies with the same N and different (a, D).
 fig3:  V_c^2 - V_c^2(inf) against N with the paper-method fit lines (needs >= 3 sizes).
+--fig3 SRC...: the same over sizes from several sources (study directories or table CSVs in the
+       table2.csv layout): their rows are merged into <out>/table2.csv and fitted with `fragsph fit`
+       (<out>/fit.json); vc_vs_N shows V_c against N with each table's eq. 16 fit, beside the rows of
+       --compare (e.g. the paper's Table 2) and their fit extrapolated over the same N range.
 Only matplotlib and numpy (Debian packages) are used.
 """
 import argparse
+import csv
 import json
 import os
+import subprocess
 
 import matplotlib
 
@@ -157,16 +165,89 @@ def fig2(dirs, outdir, axis):
     save(fig, outdir, "fig2")
 
 
+def read_rows(src):
+    """Table rows (dicts of floats) of a study directory's study.json or of a table CSV."""
+    if os.path.isdir(src):
+        return [{k: float(v) for k, v in row.items()} for row in load(src)["table2"]]
+    with open(src) as f:
+        return [{k: float(v) for k, v in row.items() if v != ""} for row in csv.DictReader(f)]
+
+
+def run_fit(fragsph, table):
+    out = subprocess.run([fragsph, "fit", table], capture_output=True, text=True)
+    if out.returncode != 0:
+        raise SystemExit(f"fragsph fit {table} failed: {out.stderr.strip()}")
+    return json.loads(out.stdout)
+
+
+def fig3_merged(srcs, outdir, fragsph, compare, compare_label):
+    rows = sorted((r for s in srcs for r in read_rows(s)), key=lambda r: r["N"])
+    dup = sorted({int(a["N"]) for a, b in zip(rows, rows[1:]) if a["N"] == b["N"]})
+    if dup:
+        raise SystemExit(f"--fig3: N = {dup} appears in more than one source")
+    regimes = [c[3:] for c in ("vc_high", "vc_low") if all(c in r for r in rows)]
+    cols = ["N", "D_mm"] + [c for g in regimes for c in ("vc_" + g, "vc_" + g + "_err")]
+    os.makedirs(outdir, exist_ok=True)
+    table = os.path.join(outdir, "table2.csv")
+    with open(table, "w", newline="") as f:
+        w = csv.writer(f, lineterminator="\n")
+        w.writerow(cols)
+        for r in rows:
+            w.writerow([int(r["N"]) if c == "N" else r.get(c, "") for c in cols])
+    fit = run_fit(fragsph, table)
+    with open(os.path.join(outdir, "fit.json"), "w") as f:
+        json.dump(fit, f, indent=2)
+    print(table, os.path.join(outdir, "fit.json"))
+    fig3({"fit": fit, "table2": rows, "study": {"regimes": regimes}}, outdir)
+    # V_c against N beside a reference table: the comparison the fit extrapolates.
+    # Each table's own eq. 16 fit (paper procedure) is drawn over the whole N range, so the reference's fit
+    # extrapolated to our sizes can be read off.
+    fig, ax = plt.subplots(figsize=(5, 4))
+    ref = read_rows(compare) if compare else []
+    ref_fit = run_fit(fragsph, compare) if compare else {}
+    allN = [r["N"] for r in rows + ref]
+    nn = np.geomspace(min(allN) * 0.8, max(allN) * 1.25, 80)
+
+    def curve(f, g, **kw):
+        reg = f.get("methods", {}).get("paper", {}).get("regimes", {}).get("vc_" + g)
+        if reg and reg.get("nu"):
+            ax.plot(nn, np.sqrt(reg["vc_inf"] ** 2 + reg["A"] * nn ** (-1.0 / (3.0 * reg["nu"]))), **kw)
+
+    for g in regimes:
+        m, c, lab = style(g)
+        N = np.array([r["N"] for r in rows])
+        ax.errorbar(N, [r["vc_" + g] for r in rows], yerr=[r.get("vc_" + g + "_err", 0.0) for r in rows],
+                    fmt=m, color=c, mfc=c if g == "high" else "none", capsize=3, label="fragsph, " + lab)
+        curve(fit, g, color=c, lw=1, ls="-" if g == "high" else "--")
+        if ref:
+            ax.plot([r["N"] for r in ref], [r["vc_" + g] for r in ref], m, color="0.5",
+                    mfc="0.5" if g == "high" else "none", label=f"{compare_label}, {g}")
+            curve(ref_fit, g, color="0.5", lw=1, ls="-" if g == "high" else "--")
+    ax.set_xscale("log")
+    ax.set_xlabel(r"number of particles $N_{tot}$")
+    ax.set_ylabel(r"$V_c$ (km/s)")
+    ax.grid(alpha=0.3, which="both")
+    ax.legend(fontsize=6)
+    save(fig, outdir, "vc_vs_N")
+
+
 def main():
     p = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
-    p.add_argument("dirs", nargs="+", help="study output directories (with study.json)")
+    p.add_argument("dirs", nargs="+", help="study output directories (with study.json); with --fig3 also CSVs")
     p.add_argument("--fig2", action="store_true", help="overlay the studies as the paper's Fig. 2")
+    p.add_argument("--fig3", action="store_true", help="fig3 over the sizes of several studies or tables")
+    p.add_argument("--compare", help="with --fig3: a table CSV (e.g. the paper's Table 2) to show beside")
+    p.add_argument("--compare-label", default="reference", help="with --compare: its legend label")
+    p.add_argument("--fragsph", default="build/fragsph", help="with --fig3: the fragsph binary that fits")
     p.add_argument("--axis", choices=["V", "K"], default="V", help="abscissa of fig1a/fig2")
     p.add_argument("--out", help="figure directory (default: <first dir>/figures)")
     a = p.parse_args()
-    outdir = a.out or os.path.join(a.dirs[0], "figures")
+    outdir = a.out or os.path.join(a.dirs[0] if os.path.isdir(a.dirs[0]) else ".", "figures")
     if a.fig2:
         fig2(a.dirs, outdir, a.axis)
+        return
+    if a.fig3:
+        fig3_merged(a.dirs, outdir, a.fragsph, a.compare, a.compare_label)
         return
     rep = load(a.dirs[0])
     fig1a(rep, outdir, a.axis)

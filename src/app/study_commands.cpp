@@ -4,6 +4,7 @@
 
 #include <fmt/format.h>
 #include <algorithm>
+#include <charconv>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -85,17 +86,28 @@ int analyze_command(const StudyCliOptions& o) {
     });
 }
 
+namespace {
+/// The comma-separated cells of one CSV line, each without surrounding blanks; a CR of CRLF line ends
+/// is dropped, so tables saved on any system read alike.
+std::vector<std::string> csv_cells(std::string line) {
+    if (!line.empty() && line.back() == '\r') line.pop_back();
+    std::vector<std::string> cells;
+    std::stringstream ls(line);
+    std::string c;
+    while (std::getline(ls, c, ',')) {
+        const auto b = c.find_first_not_of(" \t"), e = c.find_last_not_of(" \t");
+        cells.push_back(b == std::string::npos ? std::string() : c.substr(b, e - b + 1));
+    }
+    return cells;
+}
+}  // namespace
+
 int fit_command(const std::string& csv_path) {
     return with_exit_codes([&] {
         std::istringstream in(read_all(csv_path));
         std::string line;
         std::getline(in, line);
-        std::vector<std::string> cols;
-        {
-            std::stringstream hs(line);
-            std::string c;
-            while (std::getline(hs, c, ',')) cols.push_back(c);
-        }
+        const std::vector<std::string> cols = csv_cells(line);
         std::vector<double> N;
         std::vector<std::string> names;
         std::vector<int> vcol, ecol;
@@ -118,18 +130,17 @@ int fit_command(const std::string& csv_path) {
         int lineno = 1;
         while (std::getline(in, line)) {
             ++lineno;
-            if (line.empty()) continue;
-            std::vector<std::string> f;
-            std::stringstream ls(line);
-            std::string c;
-            while (std::getline(ls, c, ',')) f.push_back(c);
+            const std::vector<std::string> f = csv_cells(line);
+            if (f.empty() || (f.size() == 1 && f[0].empty())) continue;
             auto num = [&](int k) {
-                try {
-                    return std::stod(f.at(static_cast<std::size_t>(k)));
-                } catch (const std::exception&) {
-                    throw DeckError(fmt::format("{}:{}: column '{}' is not a number", csv_path, lineno,
-                                                cols[static_cast<std::size_t>(k)]));
-                }
+                const std::size_t kk = static_cast<std::size_t>(k);
+                double v = 0.0;
+                const std::string& c = kk < f.size() ? f[kk] : std::string();
+                const auto [end, ec] = std::from_chars(c.data(), c.data() + c.size(), v);
+                if (c.empty() || ec != std::errc() || end != c.data() + c.size())
+                    throw DeckError(fmt::format("{}:{}: column '{}' is not a number: '{}'", csv_path, lineno,
+                                                cols[kk], c));
+                return v;
             };
             N.push_back(num(ncol));
             for (std::size_t r = 0; r < names.size(); ++r) {

@@ -1,0 +1,27 @@
+#!/usr/bin/env bash
+# fragsph fit reads tables as users save them: CRLF line ends and blanks around cells give the same fit as
+# the plain table (tests/study/table2.csv, the paper's Table 2); a cell that is not a whole number is
+# refused with exit 2 and one line naming the file, the line and the column.
+#   fit_csv_test.sh FRAGSPH TABLE2_CSV
+set -euo pipefail
+bin=$1 table=$2
+d=$(mktemp -d)
+trap 'rm -rf "$d"' EXIT
+fail() { echo "fit_csv_test: $*"; exit 1; }
+"$bin" fit "$table" > "$d/plain.json"
+sed 's/$/\r/' "$table" > "$d/crlf.csv"
+"$bin" fit "$d/crlf.csv" > "$d/crlf.json"
+cmp -s "$d/plain.json" "$d/crlf.json" || fail "CRLF table fits differently"
+sed 's/,/ , /g' "$table" > "$d/blanks.csv"
+"$bin" fit "$d/blanks.csv" > "$d/blanks.json"
+cmp -s "$d/plain.json" "$d/blanks.json" || fail "blanks around cells change the fit"
+echo "CRLF and blanks: same fit"
+sed '3s/0.578/0.578x/' "$table" > "$d/bad.csv"
+set +e
+"$bin" fit "$d/bad.csv" > /dev/null 2> "$d/err.txt"
+rc=$?
+set -e
+[ "$rc" -eq 2 ] || fail "a bad cell gave exit $rc, not 2"
+[ "$(wc -l < "$d/err.txt")" -eq 1 ] || fail "the error is not one line: $(cat "$d/err.txt")"
+grep -q "bad.csv:3: column 'vc_high' is not a number: '0.578x'" "$d/err.txt" || fail "message: $(cat "$d/err.txt")"
+echo "bad cell: exit 2, $(cat "$d/err.txt")"
