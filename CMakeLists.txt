@@ -24,6 +24,9 @@ add_compile_options(-Wall -Wextra -Wpedantic)
 # sqrt need not set errno (we never read it): GCC then inlines it as one instruction, so the pair loops
 # marked omp simd vectorise. IEEE results are unchanged.
 add_compile_options(-fno-math-errno)
+# No fused multiply-adds: the pair kernels are compiled for several instruction-set levels (src/core/isa.hpp)
+# and must perform the same IEEE operations at each, so results do not depend on the CPU.
+add_compile_options(-ffp-contract=off)
 if(FRAGSPH_NATIVE)
   add_compile_options(-march=native)
 endif()

@@ -62,27 +62,30 @@ public:
     }
 
     /// dW/dr / r at the squared distance r2 [1/m^5], the factor of grad_i W_ij = (r_i - r_j) f; finite at
-    /// r -> 0, 0 at and beyond the support. Branch-free (both spline pieces are evaluated and one
-    /// selected), so pair loops can vectorise; at r2 = 0 the inner piece is selected.
+    /// r -> 0, 0 at and beyond the support. At r2 = 0 the inner spline piece is selected.
     double grad_factor(double r2) const {
-        const double r = std::sqrt(r2);
-        const double q = r * inv_h_;
-        return q < 2.0 ? grad_factor_within(r, q) : 0.0;
+        return kind == KernelKind::CubicSpline ? grad_factor_of<KernelKind::CubicSpline>(r2)
+                                               : grad_factor_of<KernelKind::WendlandC2>(r2);
     }
 
-    /// The same factor at distance r and q = r/h with q < 2 (the caller has checked it); nonzero there.
-    double grad_factor_within(double r, double q) const {
-        if (kind == KernelKind::CubicSpline) {
+    /// The same for a kernel kind known at compile time: no branch at all (both spline pieces are
+    /// evaluated and one selected), so pair loops vectorise at every instruction-set level.
+    template <KernelKind K>
+    double grad_factor_of(double r2) const {
+        const double r = std::sqrt(r2);
+        const double q = r * inv_h_;
+        double f;
+        if constexpr (K == KernelKind::CubicSpline) {
             const double inner = s5_ * (-3.0 + 2.25 * q);  // q / r = 1/h
             const double t = 2.0 - q;
             const double outer = s4_ * -0.75 * t * t / r;
-            return q < 1.0 ? inner : outer;
+            f = q < 1.0 ? inner : outer;
+        } else {
+            const double t = 1.0 - 0.5 * q;
+            f = s5_ * -5.0 * t * t * t;  // u / r = 1/(2h)
         }
-        const double t = 1.0 - 0.5 * q;
-        return s5_ * -5.0 * t * t * t;  // u / r = 1/(2h)
+        return q < 2.0 ? f : 0.0;
     }
-
-    double inv_h() const { return inv_h_; }
 
 private:
     double inv_h_, s3_, s4_, s5_;  // 1/h and the normalisation over h^3, h^4, h^5

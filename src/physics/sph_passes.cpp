@@ -2,7 +2,10 @@
  *  @brief Per-particle kernels of the two SPH passes and their OpenMP drivers. */
 #include "physics/sph_passes.hpp"
 
+#include "physics/gradient_kernel.hpp"
 #include "physics/symmetry_planes.hpp"
+
+#include <omp.h>
 
 #include <Eigen/Eigenvalues>
 #include <algorithm>
@@ -11,67 +14,6 @@
 namespace fragsph {
 
 namespace {
-
-/// Pass 1 for particle i. Pairs in the list's skin (beyond the support) are skipped before the square root
-/// and the division of the kernel factor: they would add exact zeros, so skipping them changes no bit. The
-/// pairs within the support are compacted, in list order, to the front of i's slots for pass 2. With
-/// Contact, a pair with a ghost across a contact plane counts only while both ends hold
-/// (GradientNode::contact).
-template <bool Contact>
-inline void gradient_kernel(Particles& P, const NeighborList& nl, const SphParams& sp, PassWorkspace& ws,
-                            std::size_t i) {
-    const GradientNode* nodes = ws.grad.data();
-    const std::uint32_t* idx = nl.index.data();
-    double* pair_f = ws.pair_f.data();
-    std::uint32_t* pair_j = ws.pair_j.data();
-    const Kernel kern = sp.kernel;
-    // Beyond this margin sqrt(r2)/h >= 2 whatever the rounding, so the skip is exact.
-    const double skip_r2 = kern.support() * kern.support() * (1.0 + 1e-9);
-    const GradientNode me = nodes[i];
-    double b0 = 0, b1 = 0, b2 = 0, b3 = 0, b4 = 0, b5 = 0;  // B is symmetric: sum V_j f d (x) d
-    double a0 = 0, a1 = 0, a2 = 0, a3 = 0, a4 = 0, a5 = 0, a6 = 0, a7 = 0, a8 = 0;
-    const std::uint32_t s0 = nl.offset[i], s1 = nl.offset[i + 1];
-    std::uint32_t k = s0;  // next compacted slot
-    for (std::uint32_t s = s0; s < s1; ++s) {
-        const std::uint32_t j = idx[s];
-        const GradientNode& nb = nodes[j];
-        const double dx = me.x - nb.x, dy = me.y - nb.y, dz = me.z - nb.z;
-        const double r2 = dx * dx + dy * dy + dz * dz;
-        if (r2 > skip_r2) continue;  // the skin: grad_factor is 0 here
-        const double r = std::sqrt(r2), q = r * kern.inv_h();
-        if (q >= 2.0) continue;  // within the margin, rare
-        double f = kern.grad_factor_within(r, q);
-        pair_j[k] = j;
-        if constexpr (Contact) {
-            f *= nb.contact >= 2.0 ? 1.0 : nb.contact * (me.contact - 2.0);
-            pair_f[k] = f;
-            k += f != 0.0 ? 1u : 0u;
-        } else {
-            pair_f[k++] = f;  // f != 0 within the support: the slot does not wait for f
-        }
-        const double fv = nb.vol * f;
-        const double gx = dx * fv, gy = dy * fv, gz = dz * fv;  // V_j grad_i W_ij
-        const double dvx = nb.vx - me.vx, dvy = nb.vy - me.vy, dvz = nb.vz - me.vz;
-        // B += (r_j - r_i) (x) g,  A += (v_j - v_i) (x) g
-        b0 -= dx * gx, b1 -= dx * gy, b2 -= dx * gz;
-        b3 -= dy * gy, b4 -= dy * gz, b5 -= dz * gz;
-        a0 += dvx * gx, a1 += dvx * gy, a2 += dvx * gz;
-        a3 += dvy * gx, a4 += dvy * gy, a5 += dvy * gz;
-        a6 += dvz * gx, a7 += dvz * gy, a8 += dvz * gz;
-    }
-    ws.pair_n[i] = k - s0;
-    Mat3 B, A;
-    B << b0, b1, b2, b1, b3, b4, b2, b4, b5;
-    A << a0, a1, a2, a3, a4, a5, a6, a7, a8;
-    Mat3 C = Mat3::Identity();
-    if (sp.corrected) {
-        const double fill = B.trace() / 3.0;
-        if (fill > sp.min_fill && B.determinant() > sp.min_isotropy * fill * fill * fill)
-            C = B.inverse().transpose();
-    }
-    P.corr.set(i, C);
-    P.L.set(i, A * C.transpose());
-}
 
 /// Pass 2 for particle i; returns max |mu_ij|. With Hourglass, adds penalty_step times the hourglass
 /// penalty sum to P.hourglass_acc[i] first (SphParams::hourglass).
@@ -198,6 +140,10 @@ Mat3 artificial_stress(const Mat3& sigma, double rho, double epsilon) {
 }
 
 void gradient_pass(Particles& P, const NeighborList& nl, const SphParams& sp, PassWorkspace& ws) {
+    gradient_pass(P, nl, sp, ws, best_isa());
+}
+
+void gradient_pass(Particles& P, const NeighborList& nl, const SphParams& sp, PassWorkspace& ws, Isa isa) {
     const std::size_t n = P.n_real, nt = P.size();
     ws.grad.resize(nt);
     ws.pair_f.resize(nl.index.size());
@@ -211,13 +157,10 @@ void gradient_pass(Particles& P, const NeighborList& nl, const SphParams& sp, Pa
             ws.grad[j] = {P.r.x[j], P.r.y[j], P.r.z[j], P.v.x[j], P.v.y[j], P.v.z[j], P.mass[j] / P.rho[j],
                           code};
         }
-        if (sp.contact) {
-#pragma omp for schedule(static)
-            for (std::size_t i = 0; i < n; ++i) gradient_kernel<true>(P, nl, sp, ws, i);
-        } else {
-#pragma omp for schedule(static)
-            for (std::size_t i = 0; i < n; ++i) gradient_kernel<false>(P, nl, sp, ws, i);
-        }
+        // Each thread one contiguous block (each particle is independent: any split gives the same result).
+        const std::size_t nth = static_cast<std::size_t>(omp_get_num_threads());
+        const std::size_t t = static_cast<std::size_t>(omp_get_thread_num());
+        gradient_block(isa, P, nl, sp, ws, n * t / nth, n * (t + 1) / nth);
     }
 }
 

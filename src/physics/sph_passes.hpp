@@ -20,6 +20,7 @@
 #include <array>
 #include <vector>
 
+#include "core/isa.hpp"
 #include "core/kernel.hpp"
 #include "core/neighbor_list.hpp"
 #include "core/particles.hpp"
@@ -86,8 +87,11 @@ struct PassWorkspace {
 /// principal values s_k and axes Q: tension only [Pa m^6/kg^2 = m^2/s^2 per kg/m^3].
 Mat3 artificial_stress(const Mat3& sigma, double rho, double epsilon);
 
-/// Pass 1: fills P.corr and P.L of the real particles, and ws.pair_f.
+/// Pass 1: fills P.corr and P.L of the real particles, and ws.pair_f, at the best instruction-set level of
+/// this CPU (core/isa.hpp). The overload with isa runs a given level (tests: every level gives the same
+/// bits).
 void gradient_pass(Particles& P, const NeighborList& nl, const SphParams& sp, PassWorkspace& ws);
+void gradient_pass(Particles& P, const NeighborList& nl, const SphParams& sp, PassWorkspace& ws, Isa isa);
 
 /// Pass 2: fills P.acc and adds the viscous heating to P.de of the real particles; mu_max[i] receives
 /// max_j |mu_ij| [m/s] for the viscous time-step limit. Reads P.T, P.cs, P.rho, P.v of reals and ghosts and

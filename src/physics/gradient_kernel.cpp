@@ -1,0 +1,151 @@
+/** @file
+ *  @brief Pass 1 in two stages per particle: the pairs within the support are gathered into a contiguous
+ *  scratch (scalar loads: gather instructions are slower on the CPUs measured, docs/performance.md), then
+ *  one loop evaluates kernel factors and sums in kLanes fixed lanes, which the compiler maps onto whatever
+ *  vector width the level has. The lanes are summed in a fixed tree at the end, so every level, and every
+ *  thread count, gives the same bits. */
+#include "physics/gradient_kernel.hpp"
+
+#include <cstdint>
+#include <vector>
+
+namespace fragsph {
+
+namespace {
+
+constexpr std::uint32_t kLanes = 8;
+constexpr int kSums = 15;  // B (symmetric, 6) and A (9)
+
+/// The fixed-order sum of one accumulator's lanes.
+inline double lane_sum(const double* a) {
+    return ((a[0] + a[1]) + (a[2] + a[3])) + ((a[4] + a[5]) + (a[6] + a[7]));
+}
+
+template <bool Contact, KernelKind K>
+[[gnu::always_inline]] inline void gradient_particle(Particles& P, const NeighborList& nl,
+                                                     const SphParams& sp, PassWorkspace& ws, std::size_t i,
+                                                     std::vector<double>& scratch) {
+    const GradientNode* nodes = ws.grad.data();
+    const std::uint32_t* idx = nl.index.data();
+    std::uint32_t* pair_j = ws.pair_j.data();
+    const Kernel kern = sp.kernel;
+    const double support2 = kern.support() * kern.support();
+    // Beyond this margin sqrt(r2)/h >= 2 whatever the rounding: the pair's factor is 0, so it is not
+    // gathered.
+    const double skip_r2 = support2 * (1.0 + 1e-9);
+    const GradientNode me = nodes[i];
+    const std::uint32_t s0 = nl.offset[i], s1 = nl.offset[i + 1];
+    const std::size_t cap = s1 - s0 + kLanes;
+    if (scratch.size() < 10 * cap) scratch.resize(10 * cap);
+    double *X = scratch.data(), *Y = X + cap, *Z = Y + cap, *U = Z + cap, *V = U + cap, *W = V + cap;
+    double *VOL = W + cap, *R2 = VOL + cap, *CW = R2 + cap, *F = CW + cap;
+
+    // Stage 1: differences of the pairs within the support, in list order (branch-free append).
+    std::uint32_t m = 0;
+    for (std::uint32_t s = s0; s < s1; ++s) {
+        const std::uint32_t j = idx[s];
+        const GradientNode& nb = nodes[j];
+        const double dx = me.x - nb.x, dy = me.y - nb.y, dz = me.z - nb.z;
+        const double r2 = dx * dx + dy * dy + dz * dz;
+        X[m] = dx, Y[m] = dy, Z[m] = dz, R2[m] = r2;
+        U[m] = nb.vx - me.vx, V[m] = nb.vy - me.vy, W[m] = nb.vz - me.vz, VOL[m] = nb.vol;
+        // With contact planes, a pair with a ghost across one counts only while both ends hold.
+        if constexpr (Contact) CW[m] = nb.contact >= 2.0 ? 1.0 : nb.contact * (me.contact - 2.0);
+        pair_j[s0 + m] = j;
+        m += r2 > skip_r2 ? 0u : 1u;
+    }
+    // Padding to whole lane groups: beyond the support (f = 0) with zero differences, so it adds zeros.
+    const std::uint32_t m_pad = (m + kLanes - 1) / kLanes * kLanes;
+    for (std::uint32_t k = m; k < m_pad; ++k)
+        X[k] = Y[k] = Z[k] = U[k] = V[k] = W[k] = VOL[k] = CW[k] = 0.0, R2[k] = 4.0 * support2;
+
+    // Stage 2: kernel factors and the sums B += (r_j - r_i) (x) g, A += (v_j - v_i) (x) g, g = V_j grad_i W.
+    alignas(64) double acc[kSums][kLanes] = {};
+    for (std::uint32_t k0 = 0; k0 < m_pad; k0 += kLanes) {
+#pragma omp simd
+        for (std::uint32_t l = 0; l < kLanes; ++l) {
+            const std::uint32_t k = k0 + l;
+            double f = kern.grad_factor_of<K>(R2[k]);
+            if constexpr (Contact) f *= CW[k];
+            F[k] = f;
+            const double dx = X[k], dy = Y[k], dz = Z[k];
+            const double fv = VOL[k] * f;
+            const double gx = dx * fv, gy = dy * fv, gz = dz * fv;
+            const double dvx = U[k], dvy = V[k], dvz = W[k];
+            acc[0][l] -= dx * gx, acc[1][l] -= dx * gy, acc[2][l] -= dx * gz;
+            acc[3][l] -= dy * gy, acc[4][l] -= dy * gz, acc[5][l] -= dz * gz;
+            acc[6][l] += dvx * gx, acc[7][l] += dvx * gy, acc[8][l] += dvx * gz;
+            acc[9][l] += dvy * gx, acc[10][l] += dvy * gy, acc[11][l] += dvy * gz;
+            acc[12][l] += dvz * gx, acc[13][l] += dvz * gy, acc[14][l] += dvz * gz;
+        }
+    }
+    // Pairs with f = 0 (the 1e-9 margin, or a contact pair that let go) are dropped; list order is kept.
+    double* pair_f = ws.pair_f.data() + s0;
+    std::uint32_t k = 0;
+    for (std::uint32_t t = 0; t < m; ++t) {
+        pair_f[k] = F[t], pair_j[s0 + k] = pair_j[s0 + t];
+        k += F[t] != 0.0 ? 1u : 0u;
+    }
+    ws.pair_n[i] = k;
+
+    double b[6], a[9];
+    for (int c = 0; c < 6; ++c) b[c] = lane_sum(acc[c]);
+    for (int c = 0; c < 9; ++c) a[c] = lane_sum(acc[6 + c]);
+    Mat3 B, A;
+    B << b[0], b[1], b[2], b[1], b[3], b[4], b[2], b[4], b[5];
+    A << a[0], a[1], a[2], a[3], a[4], a[5], a[6], a[7], a[8];
+    Mat3 C = Mat3::Identity();
+    if (sp.corrected) {
+        const double fill = B.trace() / 3.0;
+        if (fill > sp.min_fill && B.determinant() > sp.min_isotropy * fill * fill * fill)
+            C = B.inverse().transpose();
+    }
+    P.corr.set(i, C);
+    P.L.set(i, A * C.transpose());
+}
+
+/// The block loop; its scratch is per thread and kept, so nothing is allocated once warm.
+[[gnu::always_inline]] inline void block(Particles& P, const NeighborList& nl, const SphParams& sp,
+                                         PassWorkspace& ws, std::size_t i0, std::size_t i1) {
+    thread_local std::vector<double> scratch;
+    constexpr KernelKind cubic = KernelKind::CubicSpline, wendland = KernelKind::WendlandC2;
+    const bool c = sp.contact, w = sp.kernel.kind == wendland;
+    for (std::size_t i = i0; i < i1; ++i) {
+        if (c)
+            w ? gradient_particle<true, wendland>(P, nl, sp, ws, i, scratch)
+              : gradient_particle<true, cubic>(P, nl, sp, ws, i, scratch);
+        else
+            w ? gradient_particle<false, wendland>(P, nl, sp, ws, i, scratch)
+              : gradient_particle<false, cubic>(P, nl, sp, ws, i, scratch);
+    }
+}
+
+void block_baseline(Particles& P, const NeighborList& nl, const SphParams& sp, PassWorkspace& ws,
+                    std::size_t i0, std::size_t i1) {
+    block(P, nl, sp, ws, i0, i1);
+}
+
+#if defined(__x86_64__) && defined(__GNUC__)
+[[gnu::target("arch=x86-64-v3")]] void block_v3(Particles& P, const NeighborList& nl, const SphParams& sp,
+                                                PassWorkspace& ws, std::size_t i0, std::size_t i1) {
+    block(P, nl, sp, ws, i0, i1);
+}
+[[gnu::target("arch=x86-64-v4")]] void block_v4(Particles& P, const NeighborList& nl, const SphParams& sp,
+                                                PassWorkspace& ws, std::size_t i0, std::size_t i1) {
+    block(P, nl, sp, ws, i0, i1);
+}
+#endif
+
+}  // namespace
+
+void gradient_block(Isa isa, Particles& P, const NeighborList& nl, const SphParams& sp, PassWorkspace& ws,
+                    std::size_t i0, std::size_t i1) {
+#if defined(__x86_64__) && defined(__GNUC__)
+    if (isa == Isa::V4) return block_v4(P, nl, sp, ws, i0, i1);
+    if (isa == Isa::V3) return block_v3(P, nl, sp, ws, i0, i1);
+#endif
+    (void)isa;
+    block_baseline(P, nl, sp, ws, i0, i1);
+}
+
+}  // namespace fragsph

@@ -1,0 +1,18 @@
+/** @file
+ *  @brief Pass 1 for a block of real particles, compiled for each instruction-set level (core/isa.hpp).
+ *  Used by gradient_pass (sph_passes.hpp), whose contract it implements. */
+#pragma once
+
+#include <cstddef>
+
+#include "core/isa.hpp"
+#include "physics/sph_passes.hpp"
+
+namespace fragsph {
+
+/// Pass 1 for the real particles [i0, i1): P.corr, P.L, and the compacted in-support pairs (ws.pair_f,
+/// ws.pair_j, ws.pair_n). ws.grad must hold the records of every particle. Identical results at every isa.
+void gradient_block(Isa isa, Particles& P, const NeighborList& nl, const SphParams& sp, PassWorkspace& ws,
+                    std::size_t i0, std::size_t i1);
+
+}  // namespace fragsph

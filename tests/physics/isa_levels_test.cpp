@@ -1,0 +1,104 @@
+/** @file
+ *  @brief Pass 1 at every instruction-set level this CPU runs (core/isa.hpp) gives the same bits, and
+ *  matches a plain pair-by-pair evaluation of its sums. The set: a jittered lattice sphere with random
+ *  velocities and lists with a skin, so that skin pairs, lane padding and remainders all occur. */
+#include <gtest/gtest.h>
+
+#include <cstring>
+#include <random>
+
+#include "core/body.hpp"
+#include "core/cell_grid.hpp"
+#include "core/isa.hpp"
+#include "core/neighbor_list.hpp"
+#include "physics/sph_passes.hpp"
+#include "solver/initial_state.hpp"
+
+using namespace fragsph;
+
+namespace {
+struct Set {
+    Particles P;
+    NeighborList nl;
+    SphParams sp;
+};
+Set jittered_sphere(KernelKind kind) {
+    Set s;
+    const double a = 1e-3;
+    s.P = make_particles(make_sphere(8e-3, a, 0.0, Vec3(1, 0, 0)), a, 2700.0, Vec3::Zero());
+    std::mt19937_64 rng(3);
+    std::uniform_real_distribution<double> u(-1.0, 1.0);
+    for (std::size_t i = 0; i < s.P.n_real; ++i) {
+        s.P.r.set(i, s.P.r.get(i) + 0.15 * a * Vec3(u(rng), u(rng), u(rng)));
+        s.P.v.set(i, Vec3(50.0 * u(rng), 50.0 * u(rng), 600.0 + 50.0 * u(rng)));
+        s.P.rho[i] *= 1.0 + 0.05 * u(rng);
+    }
+    s.sp.kernel = Kernel{kind, 1.2 * a};
+    const double reach = 1.1 * s.sp.kernel.support();
+    CellGrid g;
+    g.build(s.P.r.x, s.P.r.y, s.P.r.z, reach);
+    s.nl.build(s.P, g, reach);
+    return s;
+}
+template <class T>
+bool same_bits(const std::vector<T>& a, const std::vector<T>& b) {
+    return a.size() == b.size() && std::memcmp(a.data(), b.data(), a.size() * sizeof(T)) == 0;
+}
+}  // namespace
+
+TEST(IsaLevels, GradientPassGivesTheSameBitsAtEveryLevel) {
+    for (KernelKind kind : {KernelKind::CubicSpline, KernelKind::WendlandC2}) {
+        Set s = jittered_sphere(kind);
+        PassWorkspace ref_ws;
+        gradient_pass(s.P, s.nl, s.sp, ref_ws, Isa::Baseline);
+        const Particles ref = s.P;
+        for (Isa isa : supported_isas()) {
+            PassWorkspace ws;
+            gradient_pass(s.P, s.nl, s.sp, ws, isa);
+            for (int c = 0; c < 9; ++c) {
+                EXPECT_TRUE(same_bits(s.P.L.c[c], ref.L.c[c])) << isa_name(isa) << " L component " << c;
+                EXPECT_TRUE(same_bits(s.P.corr.c[c], ref.corr.c[c])) << isa_name(isa) << " C component " << c;
+            }
+            EXPECT_TRUE(same_bits(ws.pair_n, ref_ws.pair_n)) << isa_name(isa);
+            for (std::size_t i = 0; i < s.P.n_real; ++i) {
+                for (std::uint32_t k = s.nl.offset[i]; k < s.nl.offset[i] + ws.pair_n[i]; ++k) {
+                    ASSERT_TRUE(ws.pair_f[k] == ref_ws.pair_f[k] && ws.pair_j[k] == ref_ws.pair_j[k])
+                        << isa_name(isa) << " particle " << i;
+                }
+            }
+        }
+        std::cout << "levels run: " << supported_isas().size() << " (best " << isa_name(best_isa()) << ")\n";
+    }
+}
+
+// The sums themselves, pair by pair in list order: B_i = sum_j V_j (r_j - r_i) (x) grad_i W_ij, and the
+// compacted pairs are exactly the listed ones within the support, in list order.
+TEST(IsaLevels, GradientPassMatchesAPlainPairLoop) {
+    Set s = jittered_sphere(KernelKind::CubicSpline);
+    PassWorkspace ws;
+    gradient_pass(s.P, s.nl, s.sp, ws);
+    const Kernel& k = s.sp.kernel;
+    std::size_t skin_pairs = 0;
+    for (std::size_t i = 0; i < s.P.n_real; ++i) {
+        Mat3 B = Mat3::Zero();
+        std::vector<std::uint32_t> inside;
+        for (std::uint32_t t = s.nl.offset[i]; t < s.nl.offset[i + 1]; ++t) {
+            const std::uint32_t j = s.nl.index[t];
+            const Vec3 d = s.P.r.get(i) - s.P.r.get(j);
+            const double f = k.grad_factor(d.squaredNorm());
+            if (f == 0.0) {
+                ++skin_pairs;
+                continue;
+            }
+            inside.push_back(j);
+            B -= (s.P.mass[j] / s.P.rho[j] * f) * d * d.transpose();
+        }
+        ASSERT_EQ(ws.pair_n[i], inside.size()) << "particle " << i;
+        for (std::size_t t = 0; t < inside.size(); ++t) ASSERT_EQ(ws.pair_j[s.nl.offset[i] + t], inside[t]);
+        const Mat3 C = s.P.corr.get(i);
+        if (C != Mat3::Identity()) {
+            EXPECT_LT((C.transpose() * B - Mat3::Identity()).norm(), 1e-12) << i;
+        }
+    }
+    EXPECT_GT(skin_pairs, 0u);  // the lists' skin was exercised
+}
