@@ -2,6 +2,7 @@
  *  @brief Per-particle kernels of the two SPH passes and their OpenMP drivers. */
 #include "physics/sph_passes.hpp"
 
+#include "physics/force_kernel.hpp"
 #include "physics/gradient_kernel.hpp"
 #include "physics/symmetry_planes.hpp"
 
@@ -44,9 +45,7 @@ double force_kernel(Particles& P, const NeighborList& nl, const SphParams& sp, c
         const double* Ti = me.T;
         const double* Tj = nb.T;
         const double v = nb.vol;
-        fsx += v * ((Ti[0] + Tj[0]) * gx + (Ti[1] + Tj[1]) * gy + (Ti[2] + Tj[2]) * gz);
-        fsy += v * ((Ti[3] + Tj[3]) * gx + (Ti[4] + Tj[4]) * gy + (Ti[5] + Tj[5]) * gz);
-        fsz += v * ((Ti[6] + Tj[6]) * gx + (Ti[7] + Tj[7]) * gy + (Ti[8] + Tj[8]) * gz);
+        add_stress_pair(Ti, Tj, v, gx, gy, gz, fsx, fsy, fsz);
 
         const double dvx = me.vx - nb.vx, dvy = me.vy - nb.vy, dvz = me.vz - nb.vz;
         const double vr = dvx * dx + dvy * dy + dvz * dz;
@@ -115,15 +114,20 @@ std::array<double, 6> particle_art_stress(const Particles& P, const SphParams& s
 /// The pass-2 loop over the reals (inside a parallel region), with or without the hourglass penalty.
 template <bool ArtStress>
 void run_force_kernels(Particles& P, const NeighborList& nl, const SphParams& sp, const PassWorkspace& ws,
-                       std::vector<double>& mu_max, double penalty_step) {
+                       std::vector<double>& mu_max, double penalty_step, Isa isa) {
     const std::size_t n = P.n_real;
     if (sp.hourglass > 0.0) {
 #pragma omp for schedule(static)
         for (std::size_t i = 0; i < n; ++i)
             mu_max[i] = force_kernel<ArtStress, true>(P, nl, sp, ws, i, penalty_step);
-    } else {
+    } else if constexpr (ArtStress) {
 #pragma omp for schedule(static)
         for (std::size_t i = 0; i < n; ++i) mu_max[i] = force_kernel<ArtStress, false>(P, nl, sp, ws, i, 0.0);
+    } else {
+        // The fragmentation runs: the vectorised kernel, one contiguous block per thread.
+        const std::size_t nth = static_cast<std::size_t>(omp_get_num_threads());
+        const std::size_t t = static_cast<std::size_t>(omp_get_thread_num());
+        force_block(isa, P, nl, sp, ws, mu_max, n * t / nth, n * (t + 1) / nth);
     }
 }
 
@@ -166,6 +170,11 @@ void gradient_pass(Particles& P, const NeighborList& nl, const SphParams& sp, Pa
 
 void force_pass(Particles& P, const NeighborList& nl, const SphParams& sp, PassWorkspace& ws,
                 std::vector<double>& mu_max, double penalty_step) {
+    force_pass(P, nl, sp, ws, mu_max, penalty_step, best_isa());
+}
+
+void force_pass(Particles& P, const NeighborList& nl, const SphParams& sp, PassWorkspace& ws,
+                std::vector<double>& mu_max, double penalty_step, Isa isa) {
     const std::size_t n = P.n_real, nt = P.size();
     ws.force.resize(nt);
     if (sp.art_stress > 0.0) ws.art.resize(nt);
@@ -192,9 +201,9 @@ void force_pass(Particles& P, const NeighborList& nl, const SphParams& sp, PassW
                 ws.art[g] = {R[0], mirror_sign(f, 0, 1) * R[1], mirror_sign(f, 0, 2) * R[2],
                              R[3], mirror_sign(f, 1, 2) * R[4], R[5]};
             }
-            run_force_kernels<true>(P, nl, sp, ws, mu_max, penalty_step);
+            run_force_kernels<true>(P, nl, sp, ws, mu_max, penalty_step, isa);
         } else {
-            run_force_kernels<false>(P, nl, sp, ws, mu_max, penalty_step);
+            run_force_kernels<false>(P, nl, sp, ws, mu_max, penalty_step, isa);
         }
     }
 }

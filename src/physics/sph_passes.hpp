@@ -98,7 +98,11 @@ void gradient_pass(Particles& P, const NeighborList& nl, const SphParams& sp, Pa
 /// ws.pair_f from pass 1 on the same positions. With sp.hourglass > 0 it also adds xi G dt times the
 /// penalty sum to P.hourglass_acc (G the shear modulus, dt the step being taken: penalty_step = xi G dt)
 /// and adds P.hourglass_acc to P.acc; it then reads P.L of the ghosts too (sync_ghosts with the gradient).
+/// Without artificial stress and penalty it runs at the best instruction-set level; the overload with isa
+/// runs a given level (every level gives the same bits).
 void force_pass(Particles& P, const NeighborList& nl, const SphParams& sp, PassWorkspace& ws,
                 std::vector<double>& mu_max, double penalty_step = 0.0);
+void force_pass(Particles& P, const NeighborList& nl, const SphParams& sp, PassWorkspace& ws,
+                std::vector<double>& mu_max, double penalty_step, Isa isa);
 
 }  // namespace fragsph

@@ -102,3 +102,58 @@ TEST(IsaLevels, GradientPassMatchesAPlainPairLoop) {
     }
     EXPECT_GT(skin_pairs, 0u);  // the lists' skin was exercised
 }
+
+// Pass 2 (no artificial stress, no penalty) at every level: the same bits in acc, de and mu_max; and the
+// values of a plain pair loop over the compacted pairs (momentum with T = sigma C, Monaghan viscosity).
+TEST(IsaLevels, ForcePassGivesTheSameBitsAtEveryLevelAndThePairLoopValues) {
+    Set s = jittered_sphere(KernelKind::CubicSpline);
+    std::mt19937_64 rng(5);
+    std::uniform_real_distribution<double> u(-1.0, 1.0);
+    for (std::size_t i = 0; i < s.P.n_real; ++i) {
+        for (int c = 0; c < 9; ++c) s.P.T.c[c][i] = 1e8 * u(rng);
+        s.P.cs[i] = 5000.0 + 500.0 * u(rng);
+    }
+    PassWorkspace ws;
+    gradient_pass(s.P, s.nl, s.sp, ws);
+    std::vector<double> mu_ref, mu;
+    std::fill(s.P.de.begin(), s.P.de.end(), 0.0);
+    force_pass(s.P, s.nl, s.sp, ws, mu_ref, 0.0, Isa::Baseline);
+    const Particles ref = s.P;
+    for (Isa isa : supported_isas()) {
+        std::fill(s.P.de.begin(), s.P.de.end(), 0.0);
+        force_pass(s.P, s.nl, s.sp, ws, mu, 0.0, isa);
+        EXPECT_TRUE(same_bits(s.P.acc.x, ref.acc.x) && same_bits(s.P.acc.y, ref.acc.y) &&
+                    same_bits(s.P.acc.z, ref.acc.z))
+            << isa_name(isa);
+        EXPECT_TRUE(same_bits(s.P.de, ref.de)) << isa_name(isa);
+        EXPECT_TRUE(same_bits(mu, mu_ref)) << isa_name(isa);
+    }
+    const double h = s.sp.kernel.h, eta2 = 0.01 * h * h;
+    std::size_t approaching = 0;
+    for (std::size_t i = 0; i < s.P.n_real; ++i) {
+        Vec3 fs = Vec3::Zero(), fv = Vec3::Zero(), scale = Vec3::Zero();
+        double heat = 0.0, mu_max = 0.0;
+        const Mat3 Ti = s.P.T.get(i);
+        for (std::uint32_t t = s.nl.offset[i]; t < s.nl.offset[i] + ws.pair_n[i]; ++t) {
+            const std::uint32_t j = ws.pair_j[t];
+            const Vec3 d = s.P.r.get(i) - s.P.r.get(j), dv = s.P.v.get(i) - s.P.v.get(j);
+            const Vec3 g = ws.pair_f[t] * d;
+            const Vec3 term = s.P.mass[j] / s.P.rho[j] * (Ti + s.P.T.get(j)) * g;
+            fs += term, scale += term.cwiseAbs();
+            if (dv.dot(d) < 0.0) {
+                ++approaching;
+                const double mu = h * dv.dot(d) / (d.squaredNorm() + eta2);
+                const double Pi =
+                    (-0.5 * (s.P.cs[i] + s.P.cs[j]) * mu + 2.0 * mu * mu) / (0.5 * (s.P.rho[i] + s.P.rho[j]));
+                fv += s.P.mass[j] * Pi * g, heat += 0.5 * s.P.mass[j] * Pi * dv.dot(g);
+                mu_max = std::max(mu_max, -mu);
+            }
+        }
+        const Vec3 acc = fs / s.P.rho[i] - fv;
+        const double tol = 1e-12 * (scale.norm() / s.P.rho[i] + fv.norm());
+        ASSERT_LT((acc - ref.acc.get(i)).norm(), tol) << "particle " << i;
+        ASSERT_NEAR(ref.de[i], heat, 1e-12 * std::abs(heat) + 1e-300) << "particle " << i;
+        ASSERT_NEAR(mu_ref[i], mu_max, 1e-12 * mu_max) << "particle " << i;
+    }
+    EXPECT_GT(approaching, 0u);
+}

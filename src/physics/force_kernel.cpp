@@ -1,0 +1,127 @@
+/** @file
+ *  @brief Pass 2 in two stages per particle, as pass 1 (gradient_kernel.cpp): the neighbours' records are
+ *  gathered into a contiguous scratch, then one loop in kLanes fixed lanes evaluates the stress force, the
+ *  viscosity and its heating, summed in a fixed tree. The viscosity is evaluated for every pair and kept
+ *  for approaching ones (v_ij . r_ij < 0) by a select, so the loop has no branch. */
+#include "physics/force_kernel.hpp"
+
+#include <algorithm>
+#include <cstdint>
+
+namespace fragsph {
+
+namespace {
+
+constexpr std::uint32_t kLanes = 8;
+constexpr int kFields = 9;  // scratch arrays per pair
+
+inline double lane_sum(const double* a) {
+    return ((a[0] + a[1]) + (a[2] + a[3])) + ((a[4] + a[5]) + (a[6] + a[7]));
+}
+inline double lane_max(const double* a) {
+    return std::max(std::max(std::max(a[0], a[1]), std::max(a[2], a[3])),
+                    std::max(std::max(a[4], a[5]), std::max(a[6], a[7])));
+}
+
+[[gnu::always_inline]] inline double force_particle(Particles& P, const NeighborList& nl, const SphParams& sp,
+                                                    const PassWorkspace& ws, std::size_t i,
+                                                    std::vector<double>& scratch) {
+    const ForceNode* nodes = ws.force.data();
+    const ForceNode& me = nodes[i];
+    const double h = sp.kernel.h, eta2 = sp.av_eta * sp.av_eta * h * h;
+    const double alpha = sp.av_alpha, beta = sp.av_beta;
+    const std::uint32_t s0 = nl.offset[i], m = ws.pair_n[i];
+    const std::size_t cap = m + kLanes;
+    if (scratch.size() < kFields * cap) scratch.resize(kFields * cap);
+    double* col[kFields];
+    for (int c = 0; c < kFields; ++c) col[c] = scratch.data() + c * cap;
+    double *GX = col[0], *GY = col[1], *GZ = col[2], *VR = col[3], *R2 = col[4], *CS = col[5], *RHO = col[6];
+    double *MASS = col[7], *DVG = col[8];
+
+    // Stage 1, in list order: the stress force sum_j V_j (T_i + T_j) grad W (loads of the 9 T_j dominate,
+    // so it stays here), and what the viscosity needs, into the scratch.
+    const double* Ti = me.T;
+    double fsx = 0.0, fsy = 0.0, fsz = 0.0;
+    for (std::uint32_t t = 0; t < m; ++t) {
+        const ForceNode& nb = nodes[ws.pair_j[s0 + t]];
+        const double f = ws.pair_f[s0 + t];
+        const double dx = me.x - nb.x, dy = me.y - nb.y, dz = me.z - nb.z;
+        const double gx = dx * f, gy = dy * f, gz = dz * f;
+        const double* Tj = nb.T;
+        const double v = nb.vol;
+        add_stress_pair(Ti, Tj, v, gx, gy, gz, fsx, fsy, fsz);
+        const double dvx = me.vx - nb.vx, dvy = me.vy - nb.vy, dvz = me.vz - nb.vz;
+        GX[t] = gx, GY[t] = gy, GZ[t] = gz;
+        VR[t] = dvx * dx + dvy * dy + dvz * dz, R2[t] = dx * dx + dy * dy + dz * dz;
+        CS[t] = nb.cs, RHO[t] = nb.rho, MASS[t] = nb.mass, DVG[t] = dvx * gx + dvy * gy + dvz * gz;
+    }
+    // Padding: separating (v_ij . r_ij = 0), zero mass and gradient: exact zeros, every lane finite.
+    const std::uint32_t m_pad = (m + kLanes - 1) / kLanes * kLanes;
+    for (std::uint32_t t = m; t < m_pad; ++t) {
+        for (int c = 0; c < kFields; ++c) col[c][t] = 0.0;
+        R2[t] = h * h, RHO[t] = me.rho;
+    }
+
+    // Stage 2: the viscosity (two divisions per pair) in fixed lanes, kept for approaching pairs by a select.
+    alignas(64) double acc[4][kLanes] = {};  // sum m_j Pi grad W (3), heating
+    alignas(64) double mu_lane[kLanes] = {};
+    for (std::uint32_t k0 = 0; k0 < m_pad; k0 += kLanes) {
+#pragma omp simd
+        for (std::uint32_t l = 0; l < kLanes; ++l) {
+            const std::uint32_t k = k0 + l;
+            const double vr = VR[k];
+            const double mu = h * vr / (R2[k] + eta2);
+            const double cbar = 0.5 * (me.cs + CS[k]), rhobar = 0.5 * (me.rho + RHO[k]);
+            const double mPi_all = MASS[k] * (-alpha * cbar * mu + beta * mu * mu) / rhobar;
+            const double mPi = vr < 0.0 ? mPi_all : 0.0;
+            acc[0][l] += mPi * GX[k], acc[1][l] += mPi * GY[k], acc[2][l] += mPi * GZ[k];
+            acc[3][l] += 0.5 * mPi * DVG[k];
+            mu_lane[l] = std::max(mu_lane[l], vr < 0.0 ? -mu : 0.0);
+        }
+    }
+    const double inv_rho = 1.0 / me.rho;
+    P.acc.x[i] = fsx * inv_rho - lane_sum(acc[0]);
+    P.acc.y[i] = fsy * inv_rho - lane_sum(acc[1]);
+    P.acc.z[i] = fsz * inv_rho - lane_sum(acc[2]);
+    P.de[i] += lane_sum(acc[3]);
+    return lane_max(mu_lane);
+}
+
+[[gnu::always_inline]] inline void block(Particles& P, const NeighborList& nl, const SphParams& sp,
+                                         const PassWorkspace& ws, std::vector<double>& mu_max, std::size_t i0,
+                                         std::size_t i1) {
+    thread_local std::vector<double> scratch;  // per thread, kept: nothing is allocated once warm
+    for (std::size_t i = i0; i < i1; ++i) mu_max[i] = force_particle(P, nl, sp, ws, i, scratch);
+}
+
+void block_baseline(Particles& P, const NeighborList& nl, const SphParams& sp, const PassWorkspace& ws,
+                    std::vector<double>& mu_max, std::size_t i0, std::size_t i1) {
+    block(P, nl, sp, ws, mu_max, i0, i1);
+}
+
+#if defined(__x86_64__) && defined(__GNUC__)
+[[gnu::target("arch=x86-64-v3")]] void block_v3(Particles& P, const NeighborList& nl, const SphParams& sp,
+                                                const PassWorkspace& ws, std::vector<double>& mu_max,
+                                                std::size_t i0, std::size_t i1) {
+    block(P, nl, sp, ws, mu_max, i0, i1);
+}
+[[gnu::target("arch=x86-64-v4")]] void block_v4(Particles& P, const NeighborList& nl, const SphParams& sp,
+                                                const PassWorkspace& ws, std::vector<double>& mu_max,
+                                                std::size_t i0, std::size_t i1) {
+    block(P, nl, sp, ws, mu_max, i0, i1);
+}
+#endif
+
+}  // namespace
+
+void force_block(Isa isa, Particles& P, const NeighborList& nl, const SphParams& sp, const PassWorkspace& ws,
+                 std::vector<double>& mu_max, std::size_t i0, std::size_t i1) {
+#if defined(__x86_64__) && defined(__GNUC__)
+    if (isa == Isa::V4) return block_v4(P, nl, sp, ws, mu_max, i0, i1);
+    if (isa == Isa::V3) return block_v3(P, nl, sp, ws, mu_max, i0, i1);
+#endif
+    (void)isa;
+    block_baseline(P, nl, sp, ws, mu_max, i0, i1);
+}
+
+}  // namespace fragsph
