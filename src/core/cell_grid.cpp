@@ -30,16 +30,31 @@ void CellGrid::build(std::span<const double> x, std::span<const double> y, std::
     const double inv = 1.0 / cell;
     const std::size_t n = x.size();
     keys_.resize(n);
+#pragma omp parallel for schedule(static)
     for (std::size_t i = 0; i < n; ++i)
         keys_[i] = key(cell_coord(x[i], inv), cell_coord(y[i], inv), cell_coord(z[i], inv));
 
     order_.resize(n);
     std::iota(order_.begin(), order_.end(), 0u);
-    std::sort(order_.begin(), order_.end(), [&](std::uint32_t a, std::uint32_t b) {
+    // (key, index) is a total order, so the two halves sorted side by side and merged give exactly the
+    // serial sort.
+    auto before = [&](std::uint32_t a, std::uint32_t b) {
         return keys_[a] != keys_[b] ? keys_[a] < keys_[b] : a < b;
-    });
+    };
+    const auto mid = order_.begin() + static_cast<std::ptrdiff_t>(n / 2);
+#pragma omp parallel sections
+    {
+#pragma omp section
+        std::sort(order_.begin(), mid, before);
+#pragma omp section
+        std::sort(mid, order_.end(), before);
+    }
+    merged_.resize(n);
+    std::merge(order_.begin(), mid, mid, order_.end(), merged_.begin(), before);
+    order_.swap(merged_);
     sorted_keys_.resize(n);
     slot_of_.resize(n), sx_.resize(n), sy_.resize(n), sz_.resize(n);
+#pragma omp parallel for schedule(static)
     for (std::size_t s = 0; s < n; ++s) {
         const std::uint32_t j = order_[s];
         sorted_keys_[s] = keys_[j];
@@ -59,6 +74,7 @@ void CellGrid::build(std::span<const double> x, std::span<const double> y, std::
     const std::size_t nc = cell_start_.size() - 1;
     ranges_.resize(9 * nc);
     constexpr std::uint64_t mask = (std::uint64_t{1} << 21) - 1;
+#pragma omp parallel for schedule(static)
     for (std::size_t c = 0; c < nc; ++c) {
         const std::uint64_t k0 = sorted_keys_[cell_start_[c]];
         const std::int64_t ix = static_cast<std::int64_t>(k0 & mask) - kOffset;

@@ -51,6 +51,7 @@ private:
     double cell_ = 1.0;
     std::vector<std::uint64_t> keys_;         // key of point i
     std::vector<std::uint32_t> order_;        // points sorted by (key, index)
+    std::vector<std::uint32_t> merged_;       // the merge buffer of the sort, kept between builds
     std::vector<std::uint64_t> sorted_keys_;  // keys_[order_[s]]
     std::vector<std::uint32_t> cell_start_;   // start in order_ of each distinct cell, plus end
     std::vector<std::uint32_t> cell_of_;      // distinct-cell index of point i

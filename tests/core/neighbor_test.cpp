@@ -37,8 +37,8 @@ TEST(NeighborList, MatchesBruteForceIncludingFarParticles) {
     }
 }
 
-// The build scans in per-thread blocks: the lists (order included) must not depend on the thread count,
-// and a rebuild after the points moved must not keep anything of the last one.
+// The grid sorts in two halves and the build scans in per-thread blocks: the lists (order included) must
+// not depend on the thread count, and a rebuild after the points moved must keep nothing of the last one.
 TEST(NeighborList, SameListsInTheSameOrderWhateverTheThreadCount) {
     std::mt19937_64 rng(11);
     std::uniform_real_distribution<double> u(-1.0, 1.0);
@@ -51,6 +51,7 @@ TEST(NeighborList, SameListsInTheSameOrderWhateverTheThreadCount) {
     g.build(P.r.x, P.r.y, P.r.z, radius);
     auto build_with = [&](int threads) {
         omp_set_num_threads(threads);
+        g.build(P.r.x, P.r.y, P.r.z, radius);  // the grid's sort and loops run on the threads too
         NeighborList nl;
         nl.build(P, g, radius);
         return nl;
