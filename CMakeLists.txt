@@ -29,6 +29,7 @@ add_compile_options(-fno-math-errno)
 add_compile_options(-ffp-contract=off)
 if(FRAGSPH_NATIVE)
   add_compile_options(-march=native)
+  add_compile_definitions(FRAGSPH_NATIVE_BUILD)
 endif()
 
 add_subdirectory(src)

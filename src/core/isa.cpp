@@ -6,7 +6,7 @@ namespace fragsph {
 
 std::vector<Isa> supported_isas() {
     std::vector<Isa> out{Isa::Baseline};
-#if defined(__x86_64__) && defined(__GNUC__)
+#if FRAGSPH_ISA_LEVELS
     __builtin_cpu_init();
     if (__builtin_cpu_supports("x86-64-v3")) out.push_back(Isa::V3);
     if (__builtin_cpu_supports("x86-64-v4")) out.push_back(Isa::V4);

@@ -99,7 +99,7 @@ void block_baseline(Particles& P, const NeighborList& nl, const SphParams& sp, c
     block(P, nl, sp, ws, mu_max, i0, i1);
 }
 
-#if defined(__x86_64__) && defined(__GNUC__)
+#if FRAGSPH_ISA_LEVELS
 [[gnu::target("arch=x86-64-v3")]] void block_v3(Particles& P, const NeighborList& nl, const SphParams& sp,
                                                 const PassWorkspace& ws, std::vector<double>& mu_max,
                                                 std::size_t i0, std::size_t i1) {
@@ -116,7 +116,7 @@ void block_baseline(Particles& P, const NeighborList& nl, const SphParams& sp, c
 
 void force_block(Isa isa, Particles& P, const NeighborList& nl, const SphParams& sp, const PassWorkspace& ws,
                  std::vector<double>& mu_max, std::size_t i0, std::size_t i1) {
-#if defined(__x86_64__) && defined(__GNUC__)
+#if FRAGSPH_ISA_LEVELS
     if (isa == Isa::V4) return block_v4(P, nl, sp, ws, mu_max, i0, i1);
     if (isa == Isa::V3) return block_v3(P, nl, sp, ws, mu_max, i0, i1);
 #endif

@@ -125,7 +125,7 @@ void block_baseline(Particles& P, const NeighborList& nl, const SphParams& sp, P
     block(P, nl, sp, ws, i0, i1);
 }
 
-#if defined(__x86_64__) && defined(__GNUC__)
+#if FRAGSPH_ISA_LEVELS
 [[gnu::target("arch=x86-64-v3")]] void block_v3(Particles& P, const NeighborList& nl, const SphParams& sp,
                                                 PassWorkspace& ws, std::size_t i0, std::size_t i1) {
     block(P, nl, sp, ws, i0, i1);
@@ -140,7 +140,7 @@ void block_baseline(Particles& P, const NeighborList& nl, const SphParams& sp, P
 
 void gradient_block(Isa isa, Particles& P, const NeighborList& nl, const SphParams& sp, PassWorkspace& ws,
                     std::size_t i0, std::size_t i1) {
-#if defined(__x86_64__) && defined(__GNUC__)
+#if FRAGSPH_ISA_LEVELS
     if (isa == Isa::V4) return block_v4(P, nl, sp, ws, i0, i1);
     if (isa == Isa::V3) return block_v3(P, nl, sp, ws, i0, i1);
 #endif
