@@ -9,6 +9,14 @@ add_library(fragsph_lib STATIC
   study/plan.cpp study/result_store.cpp study/executor_local.cpp study/executor_mpi.cpp study/study_report.cpp
   study/study_runner.cpp io/study_deck.cpp
   app/run_command.cpp app/study_commands.cpp)
+# The build id (core/build_id.hpp), regenerated at every build and rewritten only when it changes.
+set(FRAGSPH_BUILD_ID_CPP ${PROJECT_BINARY_DIR}/generated/build_id.cpp)
+add_custom_target(fragsph_build_id
+  COMMAND ${CMAKE_COMMAND} -DSRC=${PROJECT_SOURCE_DIR} -DOUT=${FRAGSPH_BUILD_ID_CPP} -DVERSION=${PROJECT_VERSION}
+          -P ${PROJECT_SOURCE_DIR}/cmake/build_id.cmake
+  BYPRODUCTS ${FRAGSPH_BUILD_ID_CPP})
+target_sources(fragsph_lib PRIVATE ${FRAGSPH_BUILD_ID_CPP})
+add_dependencies(fragsph_lib fragsph_build_id)
 target_include_directories(fragsph_lib PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(fragsph_lib PUBLIC Eigen3::Eigen fmt::fmt nlohmann_json::nlohmann_json OpenMP::OpenMP_CXX
   tomlplusplus::tomlplusplus)

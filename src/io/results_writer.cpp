@@ -2,6 +2,8 @@
  *  @brief CSV and JSON result files. */
 #include "io/results_writer.hpp"
 
+#include "core/build_id.hpp"
+
 #include <fmt/format.h>
 
 #include <sys/resource.h>
@@ -31,6 +33,7 @@ std::string fragments_csv(const FragmentCatalog& cat) {
 nlohmann::json summary_json(const RunResult& r, const RunConfig& cfg) {
     nlohmann::json j;
     j["N"] = r.n_particles;
+    j["build"] = build_id();  // which code produced the run (studies check their stores with it)
     j["m_tot"] = r.total_mass;
     j["steps"] = r.steps;
     j["t_end"] = r.t_end;

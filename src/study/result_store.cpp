@@ -57,6 +57,13 @@ std::optional<double> ResultStore::m2_over_m1(const std::string& key) const {
     return nlohmann::json::parse(sj).at("m2_over_m1").get<double>();
 }
 
+std::optional<std::string> ResultStore::build_of(const std::string& key) const {
+    std::ifstream sj(run_dir(key) + "/summary.json");
+    if (!sj) return std::nullopt;
+    const nlohmann::json s = nlohmann::json::parse(sj);
+    return s.contains("build") ? s["build"].get<std::string>() : std::string("unrecorded");
+}
+
 void ResultStore::record_failure(const std::string& key, int exit_code,
                                  const std::string& stderr_tail) const {
     nlohmann::json j;

@@ -28,6 +28,9 @@ public:
 
     /// The run's own (M2/M1)/m_tot (its link, the study's first) from summary.json; nullopt if not finished.
     std::optional<double> m2_over_m1(const std::string& key) const;
+    /// The build that produced a finished run (summary.json "build"; "unrecorded" for runs of builds
+    /// before it was recorded), or nothing if the run is not finished.
+    std::optional<std::string> build_of(const std::string& key) const;
 
     /// Records a failure (exit code and the run's last stderr lines) in error.json.
     void record_failure(const std::string& key, int exit_code, const std::string& stderr_tail) const;

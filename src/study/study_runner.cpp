@@ -132,6 +132,7 @@ int run_study(const StudyConfig& sc, const StudyOptions& opt) {
     // Report from the store.
     std::vector<SeriesData> data;
     std::vector<std::string> failed;
+    std::map<std::string, int> builds;  // runs per build that produced them
     for (std::size_t s = 0; s < series.size(); ++s) {
         SeriesData sd;
         sd.series = series[s];
@@ -139,7 +140,10 @@ int run_study(const StudyConfig& sc, const StudyOptions& opt) {
             std::vector<std::vector<MemberResult>> members;
             for (const RunSpec& r : plan_runs(sc, series[s], s, v)) {
                 if (store.status(r.key) == RunStatus::Failed) failed.push_back(r.key);
-                if (auto m = store.load(r.key, sc.links)) members.push_back(std::move(*m));
+                if (auto m = store.load(r.key, sc.links)) {
+                    members.push_back(std::move(*m));
+                    ++builds[store.build_of(r.key).value_or("unrecorded")];
+                }
             }
             if (members.empty()) continue;
             sd.velocities.push_back(v);
@@ -148,7 +152,15 @@ int run_study(const StudyConfig& sc, const StudyOptions& opt) {
         data.push_back(std::move(sd));
     }
     std::sort(failed.begin(), failed.end());
-    const nlohmann::json rep = study_report(sc, data, failed);
+    nlohmann::json rep = study_report(sc, data, failed);
+    rep["builds"] = builds;
+    if (builds.size() > 1) {
+        std::string list;
+        for (const auto& [b, n] : builds)
+            list += fmt::format("{}{} ({} runs)", list.empty() ? "" : ", ", b, n);
+        fmt::print(stderr, "fragsph study: warning: the runs in {} come from {} builds: {}\n", sc.out_dir,
+                   builds.size(), list);
+    }
     write_atomic(sc.out_dir + "/study.json", rep.dump(1) + "\n");
     write_atomic(sc.out_dir + "/table2.csv", table2_csv(rep));
     write_atomic(sc.out_dir + "/table2.md", table2_md(rep));

@@ -64,3 +64,13 @@ runs_before=$(find "$d/older/out/runs" -mindepth 1 -maxdepth 1 | wc -l)
 [ "$(find "$d/older/out/runs" -mindepth 1 -maxdepth 1 | wc -l)" -eq "$runs_before" ]
 cmp "$d/older.before" "$d/older/out/study.json"
 echo "a store from an older default deck resumed: nothing rerun"
+# Runs record the build that produced them; a store whose runs come from different builds is reported (one
+# warning line, and study.json "builds" counts the runs of each) instead of being mixed unnoticed.
+python3 -c "import json,sys; b=json.load(open(sys.argv[1]))['builds']; assert len(b) == 1, b" "$d/serial/out/study.json"
+one=$(find "$d/serial/out/runs" -name summary.json | sort | head -1)
+sed -i 's|"build": "[^"]*"|"build": "0.0.0+another"|' "$one"
+"$bin" analyze "$d/serial/out" -q > /dev/null 2> "$d/analyze.err"
+grep -q "warning: the runs in .* come from 2 builds: 0.0.0+another (1 runs)" "$d/analyze.err"
+python3 -c "import json,sys; b=json.load(open(sys.argv[1]))['builds']; assert len(b) == 2 and b['0.0.0+another'] == 1, b" \
+  "$d/serial/out/study.json"
+echo "a store of two builds: warned, $(cat "$d/analyze.err")"
