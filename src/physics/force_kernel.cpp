@@ -1,9 +1,12 @@
 /** @file
- *  @brief Pass 2 in two stages per particle, as pass 1 (gradient_kernel.cpp): the neighbours' records are
- *  gathered into a contiguous scratch, then one loop in kLanes fixed lanes evaluates the stress force, the
- *  viscosity and its heating, summed in a fixed tree. The viscosity is evaluated for every pair and kept
- *  for approaching ones (v_ij . r_ij < 0) by a select, so the loop has no branch. */
+ *  @brief Pass 2 in two stages per particle, as pass 1 (gradient_kernel.cpp). A scalar loop reads the
+ *  neighbours' records, sums the stress force in list order and writes what the viscosity needs to a
+ *  contiguous scratch; then one loop in 8 fixed lanes (pair_lanes.hpp) evaluates the viscosity and its
+ *  heating. The viscosity is evaluated for every pair and kept for approaching ones (v_ij . r_ij < 0) by a
+ *  select, so the loop has no branch. */
 #include "physics/force_kernel.hpp"
+
+#include "physics/pair_lanes.hpp"
 
 #include <algorithm>
 #include <cstdint>
@@ -12,16 +15,7 @@ namespace fragsph {
 
 namespace {
 
-constexpr std::uint32_t kLanes = 8;
 constexpr int kFields = 9;  // scratch arrays per pair
-
-inline double lane_sum(const double* a) {
-    return ((a[0] + a[1]) + (a[2] + a[3])) + ((a[4] + a[5]) + (a[6] + a[7]));
-}
-inline double lane_max(const double* a) {
-    return std::max(std::max(std::max(a[0], a[1]), std::max(a[2], a[3])),
-                    std::max(std::max(a[4], a[5]), std::max(a[6], a[7])));
-}
 
 [[gnu::always_inline]] inline double force_particle(Particles& P, const NeighborList& nl, const SphParams& sp,
                                                     const PassWorkspace& ws, std::size_t i,
@@ -31,7 +25,7 @@ inline double lane_max(const double* a) {
     const double h = sp.kernel.h, eta2 = sp.av_eta * sp.av_eta * h * h;
     const double alpha = sp.av_alpha, beta = sp.av_beta;
     const std::uint32_t s0 = nl.offset[i], m = ws.pair_n[i];
-    const std::size_t cap = m + kLanes;
+    const std::size_t cap = m + lanes::kLanes;
     if (scratch.size() < kFields * cap) scratch.resize(kFields * cap);
     double* col[kFields];
     for (int c = 0; c < kFields; ++c) col[c] = scratch.data() + c * cap;
@@ -56,18 +50,18 @@ inline double lane_max(const double* a) {
         CS[t] = nb.cs, RHO[t] = nb.rho, MASS[t] = nb.mass, DVG[t] = dvx * gx + dvy * gy + dvz * gz;
     }
     // Padding: separating (v_ij . r_ij = 0), zero mass and gradient: exact zeros, every lane finite.
-    const std::uint32_t m_pad = (m + kLanes - 1) / kLanes * kLanes;
+    const std::uint32_t m_pad = lanes::padded(m);
     for (std::uint32_t t = m; t < m_pad; ++t) {
         for (int c = 0; c < kFields; ++c) col[c][t] = 0.0;
         R2[t] = h * h, RHO[t] = me.rho;
     }
 
     // Stage 2: the viscosity (two divisions per pair) in fixed lanes, kept for approaching pairs by a select.
-    alignas(64) double acc[4][kLanes] = {};  // sum m_j Pi grad W (3), heating
-    alignas(64) double mu_lane[kLanes] = {};
-    for (std::uint32_t k0 = 0; k0 < m_pad; k0 += kLanes) {
+    alignas(64) double acc[4][lanes::kLanes] = {};  // sum m_j Pi grad W (3), heating
+    alignas(64) double mu_lane[lanes::kLanes] = {};
+    for (std::uint32_t k0 = 0; k0 < m_pad; k0 += lanes::kLanes) {
 #pragma omp simd
-        for (std::uint32_t l = 0; l < kLanes; ++l) {
+        for (std::uint32_t l = 0; l < lanes::kLanes; ++l) {
             const std::uint32_t k = k0 + l;
             const double vr = VR[k];
             const double mu = h * vr / (R2[k] + eta2);
@@ -80,11 +74,11 @@ inline double lane_max(const double* a) {
         }
     }
     const double inv_rho = 1.0 / me.rho;
-    P.acc.x[i] = fsx * inv_rho - lane_sum(acc[0]);
-    P.acc.y[i] = fsy * inv_rho - lane_sum(acc[1]);
-    P.acc.z[i] = fsz * inv_rho - lane_sum(acc[2]);
-    P.de[i] += lane_sum(acc[3]);
-    return lane_max(mu_lane);
+    P.acc.x[i] = fsx * inv_rho - lanes::sum(acc[0]);
+    P.acc.y[i] = fsy * inv_rho - lanes::sum(acc[1]);
+    P.acc.z[i] = fsz * inv_rho - lanes::sum(acc[2]);
+    P.de[i] += lanes::sum(acc[3]);
+    return lanes::max(mu_lane);
 }
 
 [[gnu::always_inline]] inline void block(Particles& P, const NeighborList& nl, const SphParams& sp,

@@ -1,10 +1,11 @@
 /** @file
  *  @brief Pass 1 in two stages per particle: the pairs within the support are gathered into a contiguous
  *  scratch (scalar loads: gather instructions are slower on the CPUs measured, docs/performance.md), then
- *  one loop evaluates kernel factors and sums in kLanes fixed lanes, which the compiler maps onto whatever
- *  vector width the level has. The lanes are summed in a fixed tree at the end, so every level, and every
- *  thread count, gives the same bits. */
+ *  one loop evaluates kernel factors and sums in 8 fixed lanes (pair_lanes.hpp), which the compiler maps
+ *  onto whatever vector width the level has, so every level, and every thread count, gives the same bits. */
 #include "physics/gradient_kernel.hpp"
+
+#include "physics/pair_lanes.hpp"
 
 #include <cstdint>
 #include <vector>
@@ -13,13 +14,7 @@ namespace fragsph {
 
 namespace {
 
-constexpr std::uint32_t kLanes = 8;
 constexpr int kSums = 15;  // B (symmetric, 6) and A (9)
-
-/// The fixed-order sum of one accumulator's lanes.
-inline double lane_sum(const double* a) {
-    return ((a[0] + a[1]) + (a[2] + a[3])) + ((a[4] + a[5]) + (a[6] + a[7]));
-}
 
 template <bool Contact, KernelKind K>
 [[gnu::always_inline]] inline void gradient_particle(Particles& P, const NeighborList& nl,
@@ -35,7 +30,7 @@ template <bool Contact, KernelKind K>
     const double skip_r2 = support2 * (1.0 + 1e-9);
     const GradientNode me = nodes[i];
     const std::uint32_t s0 = nl.offset[i], s1 = nl.offset[i + 1];
-    const std::size_t cap = s1 - s0 + kLanes;
+    const std::size_t cap = s1 - s0 + lanes::kLanes;
     if (scratch.size() < 10 * cap) scratch.resize(10 * cap);
     double *X = scratch.data(), *Y = X + cap, *Z = Y + cap, *U = Z + cap, *V = U + cap, *W = V + cap;
     double *VOL = W + cap, *R2 = VOL + cap, *CW = R2 + cap, *F = CW + cap;
@@ -55,15 +50,15 @@ template <bool Contact, KernelKind K>
         m += r2 > skip_r2 ? 0u : 1u;
     }
     // Padding to whole lane groups: beyond the support (f = 0) with zero differences, so it adds zeros.
-    const std::uint32_t m_pad = (m + kLanes - 1) / kLanes * kLanes;
+    const std::uint32_t m_pad = lanes::padded(m);
     for (std::uint32_t k = m; k < m_pad; ++k)
         X[k] = Y[k] = Z[k] = U[k] = V[k] = W[k] = VOL[k] = CW[k] = 0.0, R2[k] = 4.0 * support2;
 
     // Stage 2: kernel factors and the sums B += (r_j - r_i) (x) g, A += (v_j - v_i) (x) g, g = V_j grad_i W.
-    alignas(64) double acc[kSums][kLanes] = {};
-    for (std::uint32_t k0 = 0; k0 < m_pad; k0 += kLanes) {
+    alignas(64) double acc[kSums][lanes::kLanes] = {};
+    for (std::uint32_t k0 = 0; k0 < m_pad; k0 += lanes::kLanes) {
 #pragma omp simd
-        for (std::uint32_t l = 0; l < kLanes; ++l) {
+        for (std::uint32_t l = 0; l < lanes::kLanes; ++l) {
             const std::uint32_t k = k0 + l;
             double f = kern.grad_factor_of<K>(R2[k]);
             if constexpr (Contact) f *= CW[k];
@@ -89,8 +84,8 @@ template <bool Contact, KernelKind K>
     ws.pair_n[i] = k;
 
     double b[6], a[9];
-    for (int c = 0; c < 6; ++c) b[c] = lane_sum(acc[c]);
-    for (int c = 0; c < 9; ++c) a[c] = lane_sum(acc[6 + c]);
+    for (int c = 0; c < 6; ++c) b[c] = lanes::sum(acc[c]);
+    for (int c = 0; c < 9; ++c) a[c] = lanes::sum(acc[6 + c]);
     Mat3 B, A;
     B << b[0], b[1], b[2], b[1], b[3], b[4], b[2], b[4], b[5];
     A << a[0], a[1], a[2], a[3], a[4], a[5], a[6], a[7], a[8];
