@@ -22,7 +22,7 @@ fragsph_test(io_tests io/units_test.cpp io/deck_test.cpp io/output_test.cpp)
 fragsph_test(analysis_tests analysis/fragments_test.cpp analysis/ensemble_stats_test.cpp analysis/scaling_fit_test.cpp)
 add_dependencies(io_tests fragsph)
 fragsph_test(study_tests study/plan_test.cpp)
-fragsph_test(solver_unit_tests solver/list_guard_test.cpp)
+fragsph_test(solver_unit_tests solver/list_guard_test.cpp solver/settle_tol_test.cpp)
 
 # Solver verification: heavier, run once with 2 threads (thread independence is its own test).
 add_executable(solver_tests solver/planar_impact_test.cpp solver/waves_test.cpp solver/taylor_bar_test.cpp solver/rings_test.cpp solver/contact_plane_test.cpp solver/conservation_test.cpp solver/behaviour_test.cpp

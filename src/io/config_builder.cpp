@@ -161,6 +161,7 @@ RunConfig build_run_config(Deck& d) {
     st.t_min = auto_or(d, "run.t_min", 10.0 * tau);
     st.t_window = auto_or(d, "run.t_window", 5.0 * tau);
     st.census_every = auto_or(d, "run.census_every", 0.25 * tau);
+    st.settle_tol = d.number("run.settle_tol");
     st.t_max = auto_or(d, "run.t_max", 10.0 * st.t_min);
     st.max_steps = d.integer("run.max_steps");
     if (st.automatic && st.t_max < st.t_min)

@@ -31,6 +31,7 @@ struct StopSpec {
     double t_end = 0.0;          ///< fixed end time [s] (automatic == false)
     double t_min = 0.0;          ///< earliest automatic stop [s]
     double t_window = 0.0;       ///< census unchanged this long [s]
+    double settle_tol = 0.0;     ///< 0: unchanged exactly; else relative change allowed (run.settle_tol)
     double census_every = 0.0;   ///< census interval [s]
     double t_max = 0.0;          ///< hard stop in automatic mode [s]
     std::int64_t max_steps = 0;  ///< 0: no limit

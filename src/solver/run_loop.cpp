@@ -2,6 +2,7 @@
  *  @brief The run loop. */
 #include "solver/run_loop.hpp"
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 
@@ -13,7 +14,13 @@ namespace {
 bool same_census(const Census& a, const Census& b) {
     return a.n_fragments == b.n_fragments && a.largest_particles == b.largest_particles;
 }
+
 }  // namespace
+
+bool census_within_tol(const Census& ref, const Census& c, double tol, double one_particle) {
+    return std::abs(c.largest_fraction - ref.largest_fraction) <= tol * ref.largest_fraction &&
+           std::abs(c.m2_over_m1 - ref.m2_over_m1) <= tol * std::max(ref.m2_over_m1, one_particle);
+}
 
 RunResult run_impact(const RunConfig& cfg, RunObserver& obs) {
     return run_impact(cfg, make_initial_state(cfg), obs);
@@ -48,7 +55,9 @@ RunResult run_impact(const RunConfig& cfg, Particles initial, RunObserver& obs) 
         last_snap = 0.0;
         next_snap = cfg.vtu_every;
     }
-    double settled_since = 0.0;  // time from which the census has been unchanged
+    double settled_since = 0.0;                      // time from which the census has been unchanged
+    Census settled_ref = res.history.back().census;  // the census at settled_since (run.settle_tol > 0)
+    const double one_particle = 1.0 / static_cast<double>(std::max<std::size_t>(res.n_particles, 1));
     auto last_progress = clock::now();
 
     while (true) {
@@ -65,7 +74,12 @@ RunResult run_impact(const RunConfig& cfg, Particles initial, RunObserver& obs) 
         if (t >= next_census || t >= t_stop) {
             const Census prev = res.history.back().census;
             cat = take_census(t);
-            if (!same_census(prev, res.history.back().census)) settled_since = t;
+            const Census& now = res.history.back().census;
+            if (st.settle_tol <= 0.0) {
+                if (!same_census(prev, now)) settled_since = t;
+            } else if (!census_within_tol(settled_ref, now, st.settle_tol, one_particle)) {
+                settled_since = t, settled_ref = now;
+            }
             next_census += st.census_every * std::ceil((t - next_census) / st.census_every + 1e-12);
             if (st.automatic && t >= st.t_min && t - settled_since >= st.t_window) {
                 res.stop_reason = "census settled";

@@ -47,6 +47,11 @@ public:
 };
 
 /// Runs cfg to its stop. Throws NonFiniteError if the state goes non-finite.
+/// The automatic stop's test with run.settle_tol = tol > 0: the census c counts as unchanged from the
+/// reference ref while its largest fraction and (M2/M1)/m_tot stay within tol of ref's (relative; the
+/// moment against at least one_particle = 1/N, so a first splinter from a whole body counts as a change).
+bool census_within_tol(const Census& ref, const Census& c, double tol, double one_particle);
+
 RunResult run_impact(const RunConfig& cfg, RunObserver& obs);
 
 /// Same from a given initial state (tests and verification problems).

@@ -3,7 +3,7 @@
  *  the paper's N = 17269 sphere at 0.6 km/s through its automatic stop. References: energy conservation
  *  of the scheme (1 %), and the census of the 60 us convergence run in docs/physics.md (89 fragments,
  *  largest 0.99143): the automatic stop must give the settled census. Also the Taylor bar at a = 0.4 and
- *  0.3 mm, and the 1 mm rubber ring. */
+ *  0.3 mm, the 1 mm rubber ring, and the automatic stop with a tolerance against the exact one. */
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -66,4 +66,24 @@ TEST(Long, RubberRingAtOneMillimetreBouncesInOnePiece) {
     std::printf("[rings 1 mm] at most %zu fragment(s), rebound %.1f m/s (approach 237.9)\n", most, vx);
     EXPECT_EQ(most, 1u);
     EXPECT_GT(vx, 100.0);
+}
+
+// run.settle_tol near V_c (the default sphere, N = 1839, 1.05 km/s, where the exact stop waits for the last
+// splinters). Measured (fifth session): exact stop at 33.4 us (5002 steps), largest 0.3551, M2/M1 0.0279;
+// settle_tol = 0.01 stops at 10.8 us (1638 steps), largest 0.3649, M2/M1 0.02855. The tolerance must cost
+// far fewer steps and move the two moments by a few per cent at most.
+TEST(Long, SettleTolStopsEarlierWithinAFewPerCent) {
+    RunObserver quiet;
+    const RunResult exact = run_impact(test::config_from("", {"impact.velocity=1.05 km/s"}), quiet);
+    const RunResult tol =
+        run_impact(test::config_from("", {"impact.velocity=1.05 km/s", "run.settle_tol=0.01"}), quiet);
+    EXPECT_EQ(tol.stop_reason, "census settled");
+    EXPECT_LT(tol.steps, exact.steps / 2);
+    EXPECT_NEAR(tol.census.largest_fraction / exact.census.largest_fraction, 1.0, 0.05);
+    EXPECT_NEAR(tol.census.m2_over_m1 / exact.census.m2_over_m1, 1.0, 0.05);
+    std::printf(
+        "[long] settle_tol 0.01 at 1.05 km/s: %zu vs %zu steps, largest %.4f vs %.4f, M2/M1 %.5f vs %.5f\n",
+        static_cast<std::size_t>(tol.steps), static_cast<std::size_t>(exact.steps),
+        tol.census.largest_fraction, exact.census.largest_fraction, tol.census.m2_over_m1,
+        exact.census.m2_over_m1);
 }
