@@ -7,6 +7,8 @@
 
 #include <algorithm>
 
+#include "core/thread_block.hpp"
+
 namespace fragsph {
 
 void NeighborList::build(const Particles& P, const CellGrid& grid, double radius) {
@@ -20,13 +22,12 @@ void NeighborList::build(const Particles& P, const CellGrid& grid, double radius
     // same order, whatever the thread count.
 #pragma omp parallel
     {
-        const std::size_t nt = static_cast<std::size_t>(omp_get_num_threads());
         const std::size_t t = static_cast<std::size_t>(omp_get_thread_num());
 #pragma omp single
-        scratch_.resize(nt);
+        scratch_.resize(static_cast<std::size_t>(omp_get_num_threads()));
         std::vector<std::uint32_t>& buf = t == 0 ? index : scratch_[t];
         buf.clear();
-        const std::size_t i0 = n * t / nt, i1 = n * (t + 1) / nt;
+        const auto [i0, i1] = thread_block(n);
         for (std::size_t i = i0; i < i1; ++i) {
             const std::size_t before = buf.size();
             grid.for_each_within(static_cast<std::uint32_t>(i), r2max,

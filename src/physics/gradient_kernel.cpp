@@ -14,7 +14,8 @@ namespace fragsph {
 
 namespace {
 
-constexpr int kSums = 15;  // B (symmetric, 6) and A (9)
+constexpr int kSums = 15;    // B (symmetric, 6) and A (9)
+constexpr int kFields = 10;  // scratch arrays per pair
 
 template <bool Contact, KernelKind K>
 [[gnu::always_inline]] inline void gradient_particle(Particles& P, const NeighborList& nl,
@@ -31,7 +32,7 @@ template <bool Contact, KernelKind K>
     const GradientNode me = nodes[i];
     const std::uint32_t s0 = nl.offset[i], s1 = nl.offset[i + 1];
     const std::size_t cap = s1 - s0 + lanes::kLanes;
-    if (scratch.size() < 10 * cap) scratch.resize(10 * cap);
+    if (scratch.size() < kFields * cap) scratch.resize(kFields * cap);
     double *X = scratch.data(), *Y = X + cap, *Z = Y + cap, *U = Z + cap, *V = U + cap, *W = V + cap;
     double *VOL = W + cap, *R2 = VOL + cap, *CW = R2 + cap, *F = CW + cap;
 

@@ -2,11 +2,10 @@
  *  @brief Per-particle kernels of the two SPH passes and their OpenMP drivers. */
 #include "physics/sph_passes.hpp"
 
+#include "core/thread_block.hpp"
 #include "physics/force_kernel.hpp"
 #include "physics/gradient_kernel.hpp"
 #include "physics/symmetry_planes.hpp"
-
-#include <omp.h>
 
 #include <Eigen/Eigenvalues>
 #include <algorithm>
@@ -125,9 +124,8 @@ void run_force_kernels(Particles& P, const NeighborList& nl, const SphParams& sp
         for (std::size_t i = 0; i < n; ++i) mu_max[i] = force_kernel<ArtStress, false>(P, nl, sp, ws, i, 0.0);
     } else {
         // The fragmentation runs: the vectorised kernel, one contiguous block per thread.
-        const std::size_t nth = static_cast<std::size_t>(omp_get_num_threads());
-        const std::size_t t = static_cast<std::size_t>(omp_get_thread_num());
-        force_block(isa, P, nl, sp, ws, mu_max, n * t / nth, n * (t + 1) / nth);
+        const auto [i0, i1] = thread_block(n);
+        force_block(isa, P, nl, sp, ws, mu_max, i0, i1);
     }
 }
 
@@ -161,10 +159,8 @@ void gradient_pass(Particles& P, const NeighborList& nl, const SphParams& sp, Pa
             ws.grad[j] = {P.r.x[j], P.r.y[j], P.r.z[j], P.v.x[j], P.v.y[j], P.v.z[j], P.mass[j] / P.rho[j],
                           code};
         }
-        // Each thread one contiguous block (each particle is independent: any split gives the same result).
-        const std::size_t nth = static_cast<std::size_t>(omp_get_num_threads());
-        const std::size_t t = static_cast<std::size_t>(omp_get_thread_num());
-        gradient_block(isa, P, nl, sp, ws, n * t / nth, n * (t + 1) / nth);
+        const auto [i0, i1] = thread_block(n);  // one contiguous block per thread
+        gradient_block(isa, P, nl, sp, ws, i0, i1);
     }
 }
 

@@ -22,11 +22,13 @@ RunStatus ResultStore::status(const std::string& key) const {
 }
 
 std::optional<std::vector<MemberResult>> ResultStore::load(const std::string& key,
-                                                           const std::vector<double>& links) const {
+                                                           const std::vector<double>& links,
+                                                           std::string* build) const {
     const std::string d = run_dir(key);
     std::ifstream sj(d + "/summary.json");
     if (!sj) return std::nullopt;
     const nlohmann::json s = nlohmann::json::parse(sj);
+    if (build) *build = s.contains("build") ? s["build"].get<std::string>() : std::string("unrecorded");
     std::ifstream fb(d + "/final_state.bin", std::ios::binary);
     std::stringstream ss;
     ss << fb.rdbuf();
@@ -55,13 +57,6 @@ std::optional<double> ResultStore::m2_over_m1(const std::string& key) const {
     std::ifstream sj(run_dir(key) + "/summary.json");
     if (!sj) return std::nullopt;
     return nlohmann::json::parse(sj).at("m2_over_m1").get<double>();
-}
-
-std::optional<std::string> ResultStore::build_of(const std::string& key) const {
-    std::ifstream sj(run_dir(key) + "/summary.json");
-    if (!sj) return std::nullopt;
-    const nlohmann::json s = nlohmann::json::parse(sj);
-    return s.contains("build") ? s["build"].get<std::string>() : std::string("unrecorded");
 }
 
 void ResultStore::record_failure(const std::string& key, int exit_code,

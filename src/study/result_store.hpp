@@ -22,15 +22,14 @@ public:
     RunStatus status(const std::string& key) const;
 
     /// The run's result re-clustered with each link length [lattice periods]; nullopt if not finished.
-    /// Fragments come from final_state.bin, so any link can be analysed without re-running.
-    std::optional<std::vector<MemberResult>> load(const std::string& key,
-                                                  const std::vector<double>& links) const;
+    /// Fragments come from final_state.bin, so any link can be analysed without re-running. With build,
+    /// also the build that produced the run (summary.json "build"; "unrecorded" for runs of builds before
+    /// it was recorded), read from the same parse.
+    std::optional<std::vector<MemberResult>> load(const std::string& key, const std::vector<double>& links,
+                                                  std::string* build = nullptr) const;
 
     /// The run's own (M2/M1)/m_tot (its link, the study's first) from summary.json; nullopt if not finished.
     std::optional<double> m2_over_m1(const std::string& key) const;
-    /// The build that produced a finished run (summary.json "build"; "unrecorded" for runs of builds
-    /// before it was recorded), or nothing if the run is not finished.
-    std::optional<std::string> build_of(const std::string& key) const;
 
     /// Records a failure (exit code and the run's last stderr lines) in error.json.
     void record_failure(const std::string& key, int exit_code, const std::string& stderr_tail) const;

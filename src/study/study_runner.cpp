@@ -140,9 +140,10 @@ int run_study(const StudyConfig& sc, const StudyOptions& opt) {
             std::vector<std::vector<MemberResult>> members;
             for (const RunSpec& r : plan_runs(sc, series[s], s, v)) {
                 if (store.status(r.key) == RunStatus::Failed) failed.push_back(r.key);
-                if (auto m = store.load(r.key, sc.links)) {
+                std::string build;
+                if (auto m = store.load(r.key, sc.links, &build)) {
                     members.push_back(std::move(*m));
-                    ++builds[store.build_of(r.key).value_or("unrecorded")];
+                    ++builds[build];
                 }
             }
             if (members.empty()) continue;
