@@ -13,7 +13,7 @@ ReturnResult radial_return(const YieldModel& ym, const Sym6& S_trial, double eps
 }
 
 ReturnResult radial_return(const YieldModel& ym, const Sym6& S_trial, double eps_p, double hard, double G,
-                           double dt, double T) {
+                           double dt, double T, double deps_guess) {
     ReturnResult out{S_trial, 0.0};
     if (ym.kind == StrengthKind::None) {
         out.S = {0, 0, 0, 0, 0, 0};
@@ -52,7 +52,8 @@ ReturnResult radial_return(const YieldModel& ym, const Sym6& S_trial, double eps
         return J - 3.0 * G * d - theta * H * R;
     };
     double lo = 0.0, hi = J / (3.0 * G);
-    double d = (J - y_static) / (3.0 * G);  // the rate-free, hardening-free estimate
+    double d = (J - y_static) / (3.0 * G);  // the rate-free, hardening-free estimate: an upper bound
+    if (deps_guess > 0.0 && deps_guess < d) d = deps_guess;
     for (int it = 0; it < 60; ++it) {
         double slope = 0.0;
         const double gd = g_and_slope(d, slope);

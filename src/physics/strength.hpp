@@ -47,8 +47,11 @@ ReturnResult radial_return(const YieldModel& ym, const Sym6& S_trial, double eps
                            double T);
 
 /// The same with ym.hardening(eps_p) given: callers that keep it per particle (it changes only while the
-/// particle flows) skip the pow of the elastic check. Results are identical.
+/// particle flows) skip the pow of the elastic check. Results are identical. deps_guess > 0 starts the
+/// Newton iteration there instead of at the rate-free estimate: the last step's increment of a flowing
+/// particle is close, so the iteration converges in fewer steps (same tolerance; the root differs at
+/// round-off only).
 ReturnResult radial_return(const YieldModel& ym, const Sym6& S_trial, double eps_p, double hardening,
-                           double G, double dt, double T);
+                           double G, double dt, double T, double deps_guess = 0.0);
 
 }  // namespace fragsph

@@ -133,9 +133,9 @@ void Propagator::predict(double dt) {
         if (G > 0.0 && !P_.failed[i]) {
             Sym6 trial;
             for (int c = 0; c < 6; ++c) trial[c] = S0_.c[c][i] + dt * dS0_.c[c][i];
-            P_.S.set(
-                i,
-                radial_return(mat.yield, trial, epsp0_[i], hardening(i), G, dt, mat.temperature(P_.e[i])).S);
+            P_.S.set(i, radial_return(mat.yield, trial, epsp0_[i], hardening(i), G, dt,
+                                      mat.temperature(P_.e[i]), P_.eps_rate[i] * dt)
+                            .S);
         }
     }
 }
@@ -158,7 +158,8 @@ void Propagator::correct(double dt) {
             Sym6 trial;
             for (int c = 0; c < 6; ++c) trial[c] = S0_.c[c][i] + hdt * (dS0_.c[c][i] + P_.dS.c[c][i]);
             const ReturnResult rr =
-                radial_return(mat.yield, trial, epsp0_[i], hardening(i), G, dt, mat.temperature(P_.e[i]));
+                radial_return(mat.yield, trial, epsp0_[i], hardening(i), G, dt, mat.temperature(P_.e[i]),
+                              P_.eps_rate[i] * dt);  // the last step's rate: a close Newton start
             P_.S.set(i, rr.S);
             P_.eps_p[i] = epsp0_[i] + rr.deps;
             P_.eps_rate[i] = rr.deps / dt;

@@ -86,3 +86,21 @@ TEST(RadialReturn, HeatedElasticExitsAgreeWithTheFlowStress) {
     ASSERT_GT(r.deps, 0.0);
     EXPECT_NEAR(von_mises(r.S), y.yield(r.deps, r.deps / dt, T), 1e-6 * 203.88e6);
 }
+
+// The Newton start from the last step's increment (propagator) must not move the root: any guess, below,
+// near or above it (an above-bracket guess is ignored), lands on the same yield surface as the default
+// start, to the iteration's tolerance |g| <= 1e-12 J (here J = 1.04e9 Pa, so 1e-3 Pa in stress).
+TEST(RadialReturn, NewtonStartDoesNotMoveTheRoot) {
+    const YieldModel y = al_jc();
+    const double G = 27.3e9, dt = 1e-8, eps_p = 0.05, T = 350.0;
+    const Sym6 S{800e6, -400e6, -400e6, 150e6, -60e6, 30e6};
+    const double hard = y.hardening(eps_p);
+    const auto ref = radial_return(y, S, eps_p, hard, G, dt, T);
+    ASSERT_GT(ref.deps, 0.0);
+    const double J = von_mises(S);
+    for (const double f : {1e-6, 0.5, 0.999, 1.0, 1.001, 2.0, 1e3}) {
+        const auto r = radial_return(y, S, eps_p, hard, G, dt, T, f * ref.deps);
+        EXPECT_NEAR(r.deps, ref.deps, 2e-12 * J / (3.0 * G)) << f;
+        EXPECT_NEAR(von_mises(r.S), y.yield(eps_p + r.deps, r.deps / dt, T), 2e-12 * J) << f;
+    }
+}
