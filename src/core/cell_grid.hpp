@@ -26,20 +26,33 @@ public:
         }
     }
 
-    /// Calls f(j) for every point j != i in the 27 cells around point i's cell with
-    /// (x_i - x_j)^2 + (y_i - y_j)^2 + (z_i - z_j)^2 < r2max, in the same fixed order. It reads the
-    /// coordinates the grid keeps in cell order, so the candidates are scanned contiguously.
-    template <class F>
-    void for_each_within(std::uint32_t i, double r2max, F&& f) const {
+    /// The number of points in the 27 cells around point i's cell (i included): room append_within needs.
+    std::uint32_t candidate_count(std::uint32_t i) const {
+        std::uint32_t total = 0;
+        for (int k = 0; k < 9; ++k)
+            total += ranges_[9 * cell_of_[i] + k].second - ranges_[9 * cell_of_[i] + k].first;
+        return total;
+    }
+
+    /// Writes to out, in a fixed order, every point j != i in the 27 cells around point i's cell with
+    /// (x_i - x_j)^2 + (y_i - y_j)^2 + (z_i - z_j)^2 < r2max, and returns their number; out must have room
+    /// for candidate_count(i). It reads the coordinates the grid keeps in cell order, so the candidates are
+    /// scanned contiguously, and appends without a branch: about one candidate in seven is kept, in an
+    /// unpredictable pattern, so a branch would mispredict often.
+    std::uint32_t append_within(std::uint32_t i, double r2max, std::uint32_t* out) const {
         const std::uint32_t c = cell_of_[i];
         const double xi = sx_[slot_of_[i]], yi = sy_[slot_of_[i]], zi = sz_[slot_of_[i]];
+        std::uint32_t m = 0;
         for (int k = 0; k < 9; ++k) {
             const auto [lo, hi] = ranges_[9 * c + k];
             for (std::uint32_t s = lo; s < hi; ++s) {
                 const double dx = xi - sx_[s], dy = yi - sy_[s], dz = zi - sz_[s];
-                if (dx * dx + dy * dy + dz * dz < r2max && order_[s] != i) f(order_[s]);
+                const std::uint32_t j = order_[s];
+                out[m] = j;
+                m += (dx * dx + dy * dy + dz * dz < r2max) & (j != i) ? 1u : 0u;
             }
         }
+        return m;
     }
 
     std::size_t n_cells() const { return cell_start_.size() - 1; }

@@ -26,13 +26,16 @@ void NeighborList::build(const Particles& P, const CellGrid& grid, double radius
 #pragma omp single
         scratch_.resize(static_cast<std::size_t>(omp_get_num_threads()));
         std::vector<std::uint32_t>& buf = t == 0 ? index : scratch_[t];
-        buf.clear();
         const auto [i0, i1] = thread_block(n);
+        std::size_t used = 0;
         for (std::size_t i = i0; i < i1; ++i) {
-            const std::size_t before = buf.size();
-            grid.for_each_within(static_cast<std::uint32_t>(i), r2max,
-                                 [&](std::uint32_t j) { buf.push_back(j); });
-            offset[i + 1] = static_cast<std::uint32_t>(buf.size() - before);
+            const auto id = static_cast<std::uint32_t>(i);
+            const std::size_t room = used + grid.candidate_count(id);
+            // Grown by an eighth beyond the need: the buffers keep their size between builds, so once warm
+            // this seldom zero-fills more than a few entries.
+            if (buf.size() < room) buf.resize(room + room / 8);
+            const std::uint32_t m = grid.append_within(id, r2max, buf.data() + used);
+            offset[i + 1] = m, used += m;
         }
 #pragma omp barrier
 #pragma omp single
@@ -40,7 +43,7 @@ void NeighborList::build(const Particles& P, const CellGrid& grid, double radius
             for (std::size_t i = 0; i < n; ++i) offset[i + 1] += offset[i];
             index.resize(offset[n]);  // keeps thread 0's block in front
         }
-        if (t > 0) std::copy(buf.begin(), buf.end(), index.begin() + offset[i0]);
+        if (t > 0) std::copy_n(buf.begin(), used, index.begin() + offset[i0]);
     }
 }
 
