@@ -8,12 +8,32 @@ namespace fragsph {
 
 ReturnResult radial_return(const YieldModel& ym, const Sym6& S_trial, double eps_p, double G, double dt,
                            double T) {
-    const double hard = ym.kind == StrengthKind::JohnsonCook ? ym.hardening(eps_p) : 0.0;
-    return radial_return(ym, S_trial, eps_p, hard, G, dt, T);
+    const double pw0 = ym.kind == StrengthKind::JohnsonCook ? ym.power(eps_p) : 0.0;
+    return radial_return(ym, S_trial, eps_p, pw0, G, dt, T);
 }
 
-ReturnResult radial_return(const YieldModel& ym, const Sym6& S_trial, double eps_p, double hard, double G,
+namespace {
+/// (1 + x)^n by its binomial series to x^7, for 0 <= x <= 1e-2 and 0 < n <= 2: the first term left out,
+/// C(n, 8) x^8, is below 1e-17 there (|C(n, 8)| < 0.02), so the series matches pow to round-off.
+struct BinomialSeries {
+    double c[8];
+    explicit BinomialSeries(double n) {
+        c[0] = 1.0;
+        for (int k = 1; k < 8; ++k) c[k] = c[k - 1] * (n - (k - 1)) / k;
+    }
+    double operator()(double x) const {
+        double s = c[7];
+        for (int k = 6; k >= 0; --k) s = c[k] + x * s;
+        return s;
+    }
+};
+constexpr double kSeriesMax = 1e-2;  // largest deps / eps_p the series is used for
+constexpr double kSeriesMaxN = 2.0;  // largest exponent n it is used for
+}  // namespace
+
+ReturnResult radial_return(const YieldModel& ym, const Sym6& S_trial, double eps_p, double pw0, double G,
                            double dt, double T, double deps_guess) {
+    const double hard = ym.A + ym.B * pw0;  // as ym.hardening(eps_p), bit for bit
     ReturnResult out{S_trial, 0.0};
     if (ym.kind == StrengthKind::None) {
         out.S = {0, 0, 0, 0, 0, 0};
@@ -42,9 +62,13 @@ ReturnResult radial_return(const YieldModel& ym, const Sym6& S_trial, double eps
     // g(d) = J - 3 G d - Y(eps_p + d, d/dt, T) is decreasing, g(0) > 0, g(J/3G) <= 0: Newton with the
     // analytic slope, kept inside the bracket [lo, hi] (bisection where a step would leave it).
     const double rate0 = ym.eps0 * dt;  // d above this is a plastic rate above eps0
+    // Once the particle has flowed, an increment is a small fraction of eps_p: (eps_p + d)^n is then
+    // eps_p^n (1 + d/eps_p)^n by the series, without a pow per iteration.
+    const double series_d = eps_p > 0.0 && ym.n > 0.0 && ym.n <= kSeriesMaxN ? kSeriesMax * eps_p : -1.0;
+    const BinomialSeries one_plus_pow(ym.n);
     auto g_and_slope = [&](double d, double& slope) {
         const double ep = eps_p + d;
-        const double pw = ep > 0.0 ? std::pow(ep, ym.n) : 0.0;
+        const double pw = d <= series_d ? pw0 * one_plus_pow(d / eps_p) : ym.power(ep);
         const double H = ym.A + ym.B * pw, dH = ep > 0.0 ? ym.B * ym.n * pw / ep : 0.0;
         double R = 1.0, dR = 0.0;
         if (d > rate0) R = 1.0 + ym.C * std::log(d / rate0), dR = ym.C / d;

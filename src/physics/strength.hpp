@@ -19,8 +19,10 @@ struct YieldModel {
     double Tm = 1, T0 = 0;                     // [K]
     double eps0 = 1;                           // reference plastic strain rate [1/s]
 
-    /// The strain-hardening factor A + B eps_p^n [Pa] (the one pow of the elastic check).
-    double hardening(double eps_p) const { return A + (eps_p > 0.0 ? B * std::pow(eps_p, n) : 0.0); }
+    /// eps_p^n [-], 0 at eps_p <= 0: the one pow of the elastic check.
+    double power(double eps_p) const { return eps_p > 0.0 ? std::pow(eps_p, n) : 0.0; }
+    /// The strain-hardening factor A + B eps_p^n [Pa].
+    double hardening(double eps_p) const { return A + B * power(eps_p); }
 
     /// Flow stress [Pa] at plastic strain eps_p [-], plastic strain rate rate [1/s], temperature T [K].
     double yield(double eps_p, double rate, double T) const {
@@ -46,12 +48,12 @@ struct ReturnResult {
 ReturnResult radial_return(const YieldModel& ym, const Sym6& S_trial, double eps_p, double G, double dt,
                            double T);
 
-/// The same with ym.hardening(eps_p) given: callers that keep it per particle (it changes only while the
+/// The same with pw0 = ym.power(eps_p) given: callers that keep it per particle (it changes only while the
 /// particle flows) skip the pow of the elastic check. Results are identical. deps_guess > 0 starts the
 /// Newton iteration there instead of at the rate-free estimate: the last step's increment of a flowing
 /// particle is close, so the iteration converges in fewer steps (same tolerance; the root differs at
 /// round-off only).
-ReturnResult radial_return(const YieldModel& ym, const Sym6& S_trial, double eps_p, double hardening,
-                           double G, double dt, double T, double deps_guess = 0.0);
+ReturnResult radial_return(const YieldModel& ym, const Sym6& S_trial, double eps_p, double pw0, double G,
+                           double dt, double T, double deps_guess = 0.0);
 
 }  // namespace fragsph

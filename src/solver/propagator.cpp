@@ -106,11 +106,10 @@ void Propagator::save_step_start() {
     copy_real(S0_, P_.S, n), copy_real(dS0_, P_.dS, n);
     const YieldModel& ym = cfg_.material.yield;
     if (ym.kind != StrengthKind::JohnsonCook) return;
-    if (hard_.size() != n)
-        hard_.assign(n, 0.0), hard_eps_.assign(n, std::numeric_limits<double>::quiet_NaN());
+    if (pw_.size() != n) pw_.assign(n, 0.0), pw_eps_.assign(n, std::numeric_limits<double>::quiet_NaN());
 #pragma omp parallel for schedule(static)
     for (std::size_t i = 0; i < n; ++i)
-        if (!(epsp0_[i] == hard_eps_[i])) hard_[i] = ym.hardening(epsp0_[i]), hard_eps_[i] = epsp0_[i];
+        if (!(epsp0_[i] == pw_eps_[i])) pw_[i] = ym.power(epsp0_[i]), pw_eps_[i] = epsp0_[i];
 }
 
 void Propagator::predict(double dt) {
@@ -133,8 +132,8 @@ void Propagator::predict(double dt) {
         if (G > 0.0 && !P_.failed[i]) {
             Sym6 trial;
             for (int c = 0; c < 6; ++c) trial[c] = S0_.c[c][i] + dt * dS0_.c[c][i];
-            P_.S.set(i, radial_return(mat.yield, trial, epsp0_[i], hardening(i), G, dt,
-                                      mat.temperature(P_.e[i]), P_.eps_rate[i] * dt)
+            P_.S.set(i, radial_return(mat.yield, trial, epsp0_[i], power(i), G, dt, mat.temperature(P_.e[i]),
+                                      P_.eps_rate[i] * dt)
                             .S);
         }
     }
@@ -158,7 +157,7 @@ void Propagator::correct(double dt) {
             Sym6 trial;
             for (int c = 0; c < 6; ++c) trial[c] = S0_.c[c][i] + hdt * (dS0_.c[c][i] + P_.dS.c[c][i]);
             const ReturnResult rr =
-                radial_return(mat.yield, trial, epsp0_[i], hardening(i), G, dt, mat.temperature(P_.e[i]),
+                radial_return(mat.yield, trial, epsp0_[i], power(i), G, dt, mat.temperature(P_.e[i]),
                               P_.eps_rate[i] * dt);  // the last step's rate: a close Newton start
             P_.S.set(i, rr.S);
             P_.eps_p[i] = epsp0_[i] + rr.deps;

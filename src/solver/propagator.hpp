@@ -82,10 +82,10 @@ private:
     VecField v0_, a0_;
     std::vector<double> rho0_, e0_, drho0_, de0_, epsp0_;
     SymField S0_, dS0_;
-    // Johnson-Cook hardening A + B eps_p^n at the step-start eps_p, kept while eps_p does not change (it
-    // changes only where the particle flows): most returns are elastic checks, and this is their pow.
-    std::vector<double> hard_, hard_eps_;
-    double hardening(std::size_t i) const { return hard_.empty() ? 0.0 : hard_[i]; }
+    // Johnson-Cook eps_p^n at the step-start eps_p, kept while eps_p does not change (it changes only
+    // where the particle flows): most returns are elastic checks, and this is their pow.
+    std::vector<double> pw_, pw_eps_;
+    double power(std::size_t i) const { return pw_.empty() ? 0.0 : pw_[i]; }
     /// Distance from a plane within which a particle has ghosts, and the list radius: support + skin.
     double ghost_reach() const { return (1.0 + cfg_.sph.skin) * cfg_.sph.kernel.support(); }
 };

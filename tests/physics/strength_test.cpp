@@ -94,13 +94,27 @@ TEST(RadialReturn, NewtonStartDoesNotMoveTheRoot) {
     const YieldModel y = al_jc();
     const double G = 27.3e9, dt = 1e-8, eps_p = 0.05, T = 350.0;
     const Sym6 S{800e6, -400e6, -400e6, 150e6, -60e6, 30e6};
-    const double hard = y.hardening(eps_p);
-    const auto ref = radial_return(y, S, eps_p, hard, G, dt, T);
+    const double pw0 = y.power(eps_p);
+    const auto ref = radial_return(y, S, eps_p, pw0, G, dt, T);
     ASSERT_GT(ref.deps, 0.0);
     const double J = von_mises(S);
     for (const double f : {1e-6, 0.5, 0.999, 1.0, 1.001, 2.0, 1e3}) {
-        const auto r = radial_return(y, S, eps_p, hard, G, dt, T, f * ref.deps);
+        const auto r = radial_return(y, S, eps_p, pw0, G, dt, T, f * ref.deps);
         EXPECT_NEAR(r.deps, ref.deps, 2e-12 * J / (3.0 * G)) << f;
         EXPECT_NEAR(von_mises(r.S), y.yield(eps_p + r.deps, r.deps / dt, T), 2e-12 * J) << f;
     }
+}
+
+// A particle that has flowed (eps_p = 0.5), given the trial stress whose root is d* = 4.5e-3 by
+// construction: J = Y(eps_p + d*, d*/dt, T) + 3 G d*, with Y from YieldModel::yield (pow). d*/eps_p = 9e-3
+// is inside the series range (1e-2), near its end where the series' terms matter most: an error in its
+// coefficients up to x^4 would move the root by more than its tolerance, 2e-12 J / 3G ~ 1e-14 here.
+TEST(RadialReturn, SeriesHardeningOfAFlowedParticleMatchesPow) {
+    const YieldModel y = al_jc();
+    const double G = 27.3e9, dt = 1e-8, eps_p = 0.5, T = 400.0, d_star = 4.5e-3;
+    const double J = y.yield(eps_p + d_star, d_star / dt, T) + 3.0 * G * d_star;
+    const Sym6 S{J / 1.5, -J / 3.0, -J / 3.0, 0, 0, 0};
+    const auto r = radial_return(y, S, eps_p, G, dt, T);
+    EXPECT_NEAR(r.deps, d_star, 2e-12 * J / (3.0 * G));
+    EXPECT_NEAR(von_mises(r.S), y.yield(eps_p + r.deps, r.deps / dt, T), 2e-12 * J);
 }
