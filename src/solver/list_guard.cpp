@@ -34,17 +34,49 @@ void ListGuard::reset(const Particles& P, const std::vector<SymmetryPlane>& plan
                 plane_mask_[i] |= static_cast<std::uint8_t>(1u << q);
 
     // Cells of the build positions, numbered in order of first appearance (deterministic).
+    std::vector<CellCoord> pc(nt);
+    CellCoord lo{std::numeric_limits<std::int64_t>::max(), std::numeric_limits<std::int64_t>::max(),
+                 std::numeric_limits<std::int64_t>::max()};
+    CellCoord hi{std::numeric_limits<std::int64_t>::min(), std::numeric_limits<std::int64_t>::min(),
+                 std::numeric_limits<std::int64_t>::min()};
+    for (std::size_t p = 0; p < nt; ++p) {
+        pc[p] = {static_cast<std::int64_t>(std::floor(P.r.x[p] / reach)),
+                 static_cast<std::int64_t>(std::floor(P.r.y[p] / reach)),
+                 static_cast<std::int64_t>(std::floor(P.r.z[p] / reach))};
+        lo = {std::min(lo.x, pc[p].x), std::min(lo.y, pc[p].y), std::min(lo.z, pc[p].z)};
+        hi = {std::max(hi.x, pc[p].x), std::max(hi.y, pc[p].y), std::max(hi.z, pc[p].z)};
+    }
+    // While the body is compact (the impact, when lists are rebuilt most), a dense array over the box of
+    // the cells, with a margin of two for the neighbour lookups, is the cell index; once fragments spread,
+    // a hash map. Both number the cells alike, so the guard's state does not depend on which is used.
+    constexpr std::int64_t margin = 2;
+    const std::int64_t nx = nt ? hi.x - lo.x + 1 + 2 * margin : 0, ny = nt ? hi.y - lo.y + 1 + 2 * margin : 0,
+                       nz = nt ? hi.z - lo.z + 1 + 2 * margin : 0;
+    // The box volume in double: far-flung fragments can make the integer product overflow.
+    const double box = static_cast<double>(nx) * static_cast<double>(ny) * static_cast<double>(nz);
+    const bool dense = nt > 0 && box <= std::max(8.0 * static_cast<double>(nt), 65536.0);
+    constexpr std::uint32_t none = std::numeric_limits<std::uint32_t>::max();
+    std::vector<std::uint32_t> grid;
     std::unordered_map<std::uint64_t, std::uint32_t> index;
+    auto slot = [&](std::int64_t x, std::int64_t y, std::int64_t z) {
+        return static_cast<std::size_t>(((z - lo.z + margin) * ny + (y - lo.y + margin)) * nx +
+                                        (x - lo.x + margin));
+    };
+    auto find = [&](std::int64_t x, std::int64_t y, std::int64_t z) -> std::uint32_t {
+        if (dense) return grid[slot(x, y, z)];
+        const auto it = index.find(pack(x, y, z));
+        return it == index.end() ? none : it->second;
+    };
+    if (dense) grid.assign(static_cast<std::size_t>(nx * ny * nz), none);
     std::vector<CellCoord> coords;
     std::vector<std::uint32_t> cell_of(nt);
     for (std::size_t p = 0; p < nt; ++p) {
-        const CellCoord c{static_cast<std::int64_t>(std::floor(P.r.x[p] / reach)),
-                          static_cast<std::int64_t>(std::floor(P.r.y[p] / reach)),
-                          static_cast<std::int64_t>(std::floor(P.r.z[p] / reach))};
-        const auto [it, fresh] =
-            index.try_emplace(pack(c.x, c.y, c.z), static_cast<std::uint32_t>(coords.size()));
-        if (fresh) coords.push_back(c);
-        cell_of[p] = it->second;
+        const CellCoord c = pc[p];
+        const auto next = static_cast<std::uint32_t>(coords.size());
+        std::uint32_t& id =
+            dense ? grid[slot(c.x, c.y, c.z)] : index.try_emplace(pack(c.x, c.y, c.z), none).first->second;
+        if (id == none) id = next, coords.push_back(c);
+        cell_of[p] = id;
     }
     const std::size_t nc = coords.size();
     cell_start_.assign(nc + 1, 0);
@@ -60,9 +92,9 @@ void ListGuard::reset(const Particles& P, const std::vector<SymmetryPlane>& plan
         for (int dx = -2; dx <= 2; ++dx)
             for (int dy = -2; dy <= 2; ++dy)
                 for (int dz = -2; dz <= 2; ++dz) {
-                    const auto it = index.find(pack(coords[c].x + dx, coords[c].y + dy, coords[c].z + dz));
-                    if (it == index.end() || it->second <= c) continue;
-                    near_.push_back(it->second);
+                    const std::uint32_t o = find(coords[c].x + dx, coords[c].y + dy, coords[c].z + dz);
+                    if (o == none || o <= c) continue;
+                    near_.push_back(o);
                 }
         pair_start_[c + 1] = static_cast<std::uint32_t>(near_.size());
     }

@@ -62,13 +62,18 @@ std::size_t missed_pairs(const Particles& P, const std::vector<SymmetryPlane>& p
 }
 }  // namespace
 
-TEST(ListGuard, NeverKeepsListsThatMissAPair) {
+namespace {
+/// 60 random deformations of a 700-particle cloud over a plane; with `far`, every seventh particle is moved
+/// 500 units away first (a far fragment), so the guard indexes its cells by hash instead of a dense box.
+void check_never_misses(bool far) {
     const std::vector<SymmetryPlane> planes{{2, 0.0}};
     std::mt19937_64 rng(11);
     std::normal_distribution<double> g(0.0, 1.0);
     int kept = 0, stale = 0;
     for (int trial = 0; trial < 60; ++trial) {
         Particles P = cloud(700, 100 + trial);
+        if (far)
+            for (std::size_t i = 0; i < P.n_real; i += 7) P.r.x[i] += 500.0;
         Built b;
         build(P, planes, b);
         // A smooth shear and compression toward the plane plus per-particle noise, growing with the trial.
@@ -94,6 +99,16 @@ TEST(ListGuard, NeverKeepsListsThatMissAPair) {
     EXPECT_GT(kept, 5);
     EXPECT_GT(stale, 5);
 }
+}  // namespace
+
+TEST(ListGuard, NeverKeepsListsThatMissAPair) {
+    check_never_misses(false);
+}
+
+// The same with a far fragment: the cells' box is then too large for the dense index.
+TEST(ListGuard, NeverKeepsListsThatMissAPairWithAFarFragment) {
+    check_never_misses(true);
+}
 
 TEST(ListGuard, RigidTranslationKeepsTheLists) {
     Particles P = cloud(500, 3);
@@ -113,4 +128,25 @@ TEST(ListGuard, ParticleNearingAPlaneWithoutAGhostIsStale) {
     EXPECT_FALSE(b.guard.stale(P, planes, kSupport));
     P.r.z[7] = 0.15;  // one particle now within the support of the plane: it needs a ghost
     EXPECT_TRUE(b.guard.stale(P, planes, kSupport));
+}
+
+// Two particles in neighbouring cells, 0.23 apart at the build (beyond the reach, so not listed), then
+// 0.19 apart (within the support): stale, whether the cells are indexed densely or, with a third particle
+// 5000 units away (a box of 5.7e5 cells), by hash. Only the neighbouring-cell bound sees this; the bound for
+// farther cells alone (2 reach - box of the mean displacements = 0.40 >= support) would keep the lists.
+TEST(ListGuard, PairClosingAcrossNeighbouringCellsIsStale) {
+    for (const bool far : {false, true}) {
+        Particles P;
+        P.resize(far ? 3 : 2);
+        P.n_real = P.size();
+        P.r.set(0, Vec3(0.01, 0.5, 0.5));
+        P.r.set(1, Vec3(0.24, 0.5, 0.5));
+        if (far) P.r.set(2, Vec3(5000.0, 0.5, 0.5));
+        Built b;
+        build(P, {}, b);
+        ASSERT_EQ(b.nl.offset[1] - b.nl.offset[0], 0u) << far;  // not listed
+        EXPECT_FALSE(b.guard.stale(P, {}, kSupport)) << far;
+        P.r.x[1] = 0.20;
+        EXPECT_TRUE(b.guard.stale(P, {}, kSupport)) << far;
+    }
 }
