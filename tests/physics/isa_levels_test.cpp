@@ -1,17 +1,21 @@
 /** @file
  *  @brief Pass 1 at every instruction-set level this CPU runs (core/isa.hpp) gives the same bits, and
  *  matches a plain pair-by-pair evaluation of its sums. The set: a jittered lattice sphere with random
- *  velocities and lists with a skin, so that skin pairs, lane padding and remainders all occur. */
+ *  velocities and lists with a skin, so that skin pairs, lane padding and remainders all occur; for pass 1
+ *  also with a contact plane and its ghosts (the contact-weighted kernel). */
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cstring>
 #include <random>
+#include <utility>
 
 #include "core/body.hpp"
 #include "core/cell_grid.hpp"
 #include "core/isa.hpp"
 #include "core/neighbor_list.hpp"
 #include "physics/sph_passes.hpp"
+#include "physics/symmetry_planes.hpp"
 #include "solver/initial_state.hpp"
 
 using namespace fragsph;
@@ -22,7 +26,9 @@ struct Set {
     NeighborList nl;
     SphParams sp;
 };
-Set jittered_sphere(KernelKind kind) {
+/// With `contact`, a contact plane just below the sphere and its ghosts, with every third real let go of
+/// it (Particles::released), so that pass 1's contact weights take all their values.
+Set jittered_sphere(KernelKind kind, bool contact = false) {
     Set s;
     const double a = 1e-3;
     s.P = make_particles(make_sphere(8e-3, a, 0.0, Vec3(1, 0, 0)), a, 2700.0, Vec3::Zero());
@@ -35,6 +41,13 @@ Set jittered_sphere(KernelKind kind) {
     }
     s.sp.kernel = Kernel{kind, 1.2 * a};
     const double reach = 1.1 * s.sp.kernel.support();
+    if (contact) {
+        double zmin = s.P.r.z[0];
+        for (std::size_t i = 0; i < s.P.n_real; ++i) zmin = std::min(zmin, s.P.r.z[i]);
+        build_ghosts(s.P, {{2, zmin - 0.3 * a, true}}, reach);
+        for (std::size_t i = 0; i < s.P.n_real; i += 3) s.P.released[i] = 1;
+        s.sp.contact = true;
+    }
     CellGrid g;
     g.build(s.P.r.x, s.P.r.y, s.P.r.z, reach);
     s.nl.build(s.P, g, reach);
@@ -47,8 +60,13 @@ bool same_bits(const std::vector<T>& a, const std::vector<T>& b) {
 }  // namespace
 
 TEST(IsaLevels, GradientPassGivesTheSameBitsAtEveryLevel) {
-    for (KernelKind kind : {KernelKind::CubicSpline, KernelKind::WendlandC2}) {
-        Set s = jittered_sphere(kind);
+    for (const auto& [kind, contact] : {std::pair{KernelKind::CubicSpline, false},
+                                        {KernelKind::WendlandC2, false},
+                                        {KernelKind::CubicSpline, true}}) {
+        Set s = jittered_sphere(kind, contact);
+        if (contact) {
+            ASSERT_GT(s.P.n_ghost(), 0u);
+        }
         PassWorkspace ref_ws;
         gradient_pass(s.P, s.nl, s.sp, ref_ws, Isa::Baseline);
         const Particles ref = s.P;
