@@ -64,9 +64,8 @@ constexpr int kFields = 9;  // scratch arrays per pair
         for (std::uint32_t l = 0; l < lanes::kLanes; ++l) {
             const std::uint32_t k = k0 + l;
             const double vr = VR[k];
-            const double mu = h * vr / (R2[k] + eta2);
-            const double cbar = 0.5 * (me.cs + CS[k]), rhobar = 0.5 * (me.rho + RHO[k]);
-            const double mPi_all = MASS[k] * (-alpha * cbar * mu + beta * mu * mu) / rhobar;
+            const auto [mu, mPi_all] =
+                monaghan_viscosity(h, eta2, alpha, beta, vr, R2[k], me.cs, CS[k], me.rho, RHO[k], MASS[k]);
             const double mPi = vr < 0.0 ? mPi_all : 0.0;
             acc[0][l] += mPi * GX[k], acc[1][l] += mPi * GY[k], acc[2][l] += mPi * GZ[k];
             acc[3][l] += 0.5 * mPi * DVG[k];

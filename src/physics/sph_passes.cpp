@@ -50,9 +50,8 @@ double force_kernel(Particles& P, const NeighborList& nl, const SphParams& sp, c
         const double vr = dvx * dx + dvy * dy + dvz * dz;
         if (vr < 0.0) {
             const double r2 = dx * dx + dy * dy + dz * dz;
-            const double mu = h * vr / (r2 + eta2);
-            const double cbar = 0.5 * (me.cs + nb.cs), rhobar = 0.5 * (me.rho + nb.rho);
-            const double mPi = nb.mass * (-alpha * cbar * mu + beta * mu * mu) / rhobar;
+            const auto [mu, mPi] =
+                monaghan_viscosity(h, eta2, alpha, beta, vr, r2, me.cs, nb.cs, me.rho, nb.rho, nb.mass);
             fvx += mPi * gx, fvy += mPi * gy, fvz += mPi * gz;
             heat += 0.5 * mPi * (dvx * gx + dvy * gy + dvz * gz);
             mu_max = std::max(mu_max, -mu);
