@@ -59,6 +59,11 @@ ReturnResult radial_return(const YieldModel& ym, const Sym6& S_trial, double eps
         for (auto& c : out.S) c *= ym.A / J;
         return out;
     }
+    if (theta == 0.0) {  // molten (T >= Tm): no flow stress, the whole deviator flows away
+        out.deps = J / (3.0 * G);
+        out.S = {0, 0, 0, 0, 0, 0};
+        return out;
+    }
     // g(d) = J - 3 G d - Y(eps_p + d, d/dt, T) is decreasing, g(0) > 0, g(J/3G) <= 0: Newton with the
     // analytic slope, kept inside the bracket [lo, hi] (bisection where a step would leave it).
     const double rate0 = ym.eps0 * dt;  // d above this is a plastic rate above eps0
@@ -77,7 +82,16 @@ ReturnResult radial_return(const YieldModel& ym, const Sym6& S_trial, double eps
     };
     double lo = 0.0, hi = J / (3.0 * G);
     double d = (J - y_static) / (3.0 * G);  // the rate-free, hardening-free estimate: an upper bound
-    if (deps_guess > 0.0 && deps_guess < d) d = deps_guess;
+    if (deps_guess > 0.0 && deps_guess < d) {
+        d = deps_guess;
+    } else if (ym.C > 0.0) {
+        // No usable guess (a particle starting to flow): where the rate term alone takes up the excess,
+        // y_static (1 + C ln(d / rate0)) = J, is also an upper bound (g < 0 there: the 3 G d and hardening
+        // terms only add), and for a particle just past yield it is far tighter than the one above, whose
+        // Newton steps overshoot below 0 and leave a dozen bisections.
+        const double x = (J - y_static) / (y_static * ym.C);
+        if (x < 700.0) d = std::min(d, rate0 * std::exp(x));
+    }
     for (int it = 0; it < 60; ++it) {
         double slope = 0.0;
         const double gd = g_and_slope(d, slope);

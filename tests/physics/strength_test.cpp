@@ -118,3 +118,23 @@ TEST(RadialReturn, SeriesHardeningOfAFlowedParticleMatchesPow) {
     EXPECT_NEAR(r.deps, d_star, 2e-12 * J / (3.0 * G));
     EXPECT_NEAR(von_mises(r.S), y.yield(eps_p + r.deps, r.deps / dt, T), 2e-12 * J);
 }
+
+// A particle starting to flow (eps_p = 0, no Newton start) 0.8 % past A: the rate term takes up the excess
+// at d ~ 2 eps0 dt, 3000 times below the rate-free bound (J - A)/3G. The return starts from the rate-term
+// bound and must still land on the flow stress; and a molten particle (T >= Tm, theta = 0) loses its whole
+// deviator, deps = J / 3G (by hand: no flow stress).
+TEST(RadialReturn, JustPastYieldAndMoltenCases) {
+    const YieldModel y = al_jc();
+    const double G = 27.3e9, dt = 5.5e-9, T = 293.0;
+    const double J = 1.008 * y.A;
+    const Sym6 S{J / 1.5, -J / 3.0, -J / 3.0, 0, 0, 0};
+    const auto r = radial_return(y, S, 0.0, G, dt, T);
+    ASSERT_GT(r.deps, y.eps0 * dt);  // the rate term is active
+    ASSERT_LT(r.deps, 1e-3 * (J - y.A) / (3.0 * G));
+    EXPECT_NEAR(von_mises(r.S), y.yield(r.deps, r.deps / dt, T), 2e-12 * J);
+    EXPECT_NEAR(J - 3.0 * G * r.deps, y.yield(r.deps, r.deps / dt, T), 2e-12 * J);
+
+    const auto molten = radial_return(y, S, 0.1, G, dt, 900.0);  // Tm = 875 K
+    EXPECT_EQ(molten.S, (Sym6{0, 0, 0, 0, 0, 0}));
+    EXPECT_DOUBLE_EQ(molten.deps, J / (3.0 * G));
+}
