@@ -3,7 +3,12 @@
  *  neighbours' records, sums the stress force in list order and writes what the viscosity needs to a
  *  contiguous scratch; then one loop in 8 fixed lanes (pair_lanes.hpp) evaluates the viscosity and its
  *  heating. The viscosity is evaluated for every pair and kept for approaching ones (v_ij . r_ij < 0) by a
- *  select, so the loop has no branch. */
+ *  select, so the loop has no branch.
+ *
+ *  The scalar loop binds the pass (its loads of the nine T_j, and its arithmetic), so it does as little as
+ *  it can: the stress force sum_j V_j (T_i + T_j) g_ij is summed as T_i sum_j V_j g_ij + sum_j V_j T_j g_ij
+ *  (9 adds per pair fewer), and the differences go to the scratch raw, for the lanes to form v_ij . r_ij,
+ *  r_ij^2 and v_ij . g_ij. */
 #include "physics/force_kernel.hpp"
 
 #include "physics/pair_lanes.hpp"
@@ -15,7 +20,7 @@ namespace fragsph {
 
 namespace {
 
-constexpr int kFields = 9;  // scratch arrays per pair
+constexpr int kFields = 10;  // scratch arrays per pair
 
 [[gnu::always_inline]] inline double force_particle(Particles& P, const NeighborList& nl, const SphParams& sp,
                                                     const PassWorkspace& ws, std::size_t i,
@@ -29,13 +34,13 @@ constexpr int kFields = 9;  // scratch arrays per pair
     if (scratch.size() < kFields * cap) scratch.resize(kFields * cap);
     double* col[kFields];
     for (int c = 0; c < kFields; ++c) col[c] = scratch.data() + c * cap;
-    double *GX = col[0], *GY = col[1], *GZ = col[2], *VR = col[3], *R2 = col[4], *CS = col[5], *RHO = col[6];
-    double *MASS = col[7], *DVG = col[8];
+    double *DX = col[0], *DY = col[1], *DZ = col[2], *DVX = col[3], *DVY = col[4], *DVZ = col[5];
+    double *F = col[6], *CS = col[7], *RHO = col[8], *MASS = col[9];
 
-    // Stage 1, in list order: the stress force sum_j V_j (T_i + T_j) grad W (loads of the 9 T_j dominate,
-    // so it stays here), and what the viscosity needs, into the scratch.
+    // Stage 1, in list order: the stress force (loads of the 9 T_j dominate, so it stays here), and the
+    // differences and neighbour fields the viscosity needs, into the scratch.
     const double* Ti = me.T;
-    double fsx = 0.0, fsy = 0.0, fsz = 0.0;
+    double fsx = 0.0, fsy = 0.0, fsz = 0.0, sux = 0.0, suy = 0.0, suz = 0.0;
     for (std::uint32_t t = 0; t < m; ++t) {
         const ForceNode& nb = nodes[ws.pair_j[s0 + t]];
         const double f = ws.pair_f[s0 + t];
@@ -43,35 +48,44 @@ constexpr int kFields = 9;  // scratch arrays per pair
         const double gx = dx * f, gy = dy * f, gz = dz * f;
         const double* Tj = nb.T;
         const double v = nb.vol;
-        add_stress_pair(Ti, Tj, v, gx, gy, gz, fsx, fsy, fsz);
+        const double ux = v * gx, uy = v * gy, uz = v * gz;
+        sux += ux, suy += uy, suz += uz;
+        fsx += Tj[0] * ux + Tj[1] * uy + Tj[2] * uz;
+        fsy += Tj[3] * ux + Tj[4] * uy + Tj[5] * uz;
+        fsz += Tj[6] * ux + Tj[7] * uy + Tj[8] * uz;
         const double dvx = me.vx - nb.vx, dvy = me.vy - nb.vy, dvz = me.vz - nb.vz;
-        GX[t] = gx, GY[t] = gy, GZ[t] = gz;
-        VR[t] = dvx * dx + dvy * dy + dvz * dz, R2[t] = dx * dx + dy * dy + dz * dz;
-        CS[t] = nb.cs, RHO[t] = nb.rho, MASS[t] = nb.mass, DVG[t] = dvx * gx + dvy * gy + dvz * gz;
+        DX[t] = dx, DY[t] = dy, DZ[t] = dz, DVX[t] = dvx, DVY[t] = dvy, DVZ[t] = dvz, F[t] = f;
+        CS[t] = nb.cs, RHO[t] = nb.rho, MASS[t] = nb.mass;
     }
-    // Padding: separating (v_ij . r_ij = 0), zero mass and gradient: exact zeros, every lane finite.
+    // Padding: zero velocity difference (separating), zero factor and mass: exact zeros, every lane finite.
     const std::uint32_t m_pad = lanes::padded(m);
     for (std::uint32_t t = m; t < m_pad; ++t) {
         for (int c = 0; c < kFields; ++c) col[c][t] = 0.0;
-        R2[t] = h * h, RHO[t] = me.rho;
+        DX[t] = h, RHO[t] = me.rho;
     }
 
     // Stage 2: the viscosity (two divisions per pair) in fixed lanes, kept for approaching pairs by a select.
     alignas(64) double acc[4][lanes::kLanes] = {};  // sum m_j Pi grad W (3), heating
     alignas(64) double mu_lane[lanes::kLanes] = {};
-    for (std::uint32_t k0 = 0; k0 < m_pad; k0 += lanes::kLanes) {
+    // 64-bit indexes: with a 32-bit k0 + l the compiler cannot prove the lanes contiguous.
+    for (std::size_t k0 = 0; k0 < m_pad; k0 += lanes::kLanes) {
 #pragma omp simd
-        for (std::uint32_t l = 0; l < lanes::kLanes; ++l) {
-            const std::uint32_t k = k0 + l;
-            const double vr = VR[k];
+        for (std::size_t l = 0; l < lanes::kLanes; ++l) {
+            const std::size_t k = k0 + l;
+            const double dx = DX[k], dy = DY[k], dz = DZ[k], dvx = DVX[k], dvy = DVY[k], dvz = DVZ[k];
+            const double gx = dx * F[k], gy = dy * F[k], gz = dz * F[k];
+            const double vr = dvx * dx + dvy * dy + dvz * dz, r2 = dx * dx + dy * dy + dz * dz;
             const auto [mu, mPi_all] =
-                monaghan_viscosity(h, eta2, alpha, beta, vr, R2[k], me.cs, CS[k], me.rho, RHO[k], MASS[k]);
+                monaghan_viscosity(h, eta2, alpha, beta, vr, r2, me.cs, CS[k], me.rho, RHO[k], MASS[k]);
             const double mPi = vr < 0.0 ? mPi_all : 0.0;
-            acc[0][l] += mPi * GX[k], acc[1][l] += mPi * GY[k], acc[2][l] += mPi * GZ[k];
-            acc[3][l] += 0.5 * mPi * DVG[k];
+            acc[0][l] += mPi * gx, acc[1][l] += mPi * gy, acc[2][l] += mPi * gz;
+            acc[3][l] += 0.5 * mPi * (dvx * gx + dvy * gy + dvz * gz);
             mu_lane[l] = std::max(mu_lane[l], vr < 0.0 ? -mu : 0.0);
         }
     }
+    fsx += Ti[0] * sux + Ti[1] * suy + Ti[2] * suz;
+    fsy += Ti[3] * sux + Ti[4] * suy + Ti[5] * suz;
+    fsz += Ti[6] * sux + Ti[7] * suy + Ti[8] * suz;
     const double inv_rho = 1.0 / me.rho;
     P.acc.x[i] = fsx * inv_rho - lanes::sum(acc[0]);
     P.acc.y[i] = fsy * inv_rho - lanes::sum(acc[1]);

@@ -57,17 +57,21 @@ template <bool Contact, KernelKind K>
 
     // Stage 2: kernel factors and the sums B += (r_j - r_i) (x) g, A += (v_j - v_i) (x) g, g = V_j grad_i W.
     alignas(64) double acc[kSums][lanes::kLanes] = {};
-    for (std::uint32_t k0 = 0; k0 < m_pad; k0 += lanes::kLanes) {
+    // Each group through its own base pointers: with a 32-bit k0 + l the compiler cannot prove the lanes
+    // contiguous (it may wrap) and emulates gathers and scatters.
+    for (std::size_t k0 = 0; k0 < m_pad; k0 += lanes::kLanes) {
+        const double *x = X + k0, *y = Y + k0, *z = Z + k0, *u = U + k0, *v = V + k0, *w = W + k0;
+        const double *vol = VOL + k0, *r2 = R2 + k0, *cw = CW + k0;
+        double* fk = F + k0;
 #pragma omp simd
-        for (std::uint32_t l = 0; l < lanes::kLanes; ++l) {
-            const std::uint32_t k = k0 + l;
-            double f = kern.grad_factor_of<K>(R2[k]);
-            if constexpr (Contact) f *= CW[k];
-            F[k] = f;
-            const double dx = X[k], dy = Y[k], dz = Z[k];
-            const double fv = VOL[k] * f;
+        for (std::size_t l = 0; l < lanes::kLanes; ++l) {
+            double f = kern.grad_factor_of<K>(r2[l]);
+            if constexpr (Contact) f *= cw[l];
+            fk[l] = f;
+            const double dx = x[l], dy = y[l], dz = z[l];
+            const double fv = vol[l] * f;
             const double gx = dx * fv, gy = dy * fv, gz = dz * fv;
-            const double dvx = U[k], dvy = V[k], dvz = W[k];
+            const double dvx = u[l], dvy = v[l], dvz = w[l];
             acc[0][l] -= dx * gx, acc[1][l] -= dx * gy, acc[2][l] -= dx * gz;
             acc[3][l] -= dy * gy, acc[4][l] -= dy * gz, acc[5][l] -= dz * gz;
             acc[6][l] += dvx * gx, acc[7][l] += dvx * gy, acc[8][l] += dvx * gz;
