@@ -5,6 +5,7 @@
  *  onto whatever vector width the level has, so every level, and every thread count, gives the same bits. */
 #include "physics/gradient_kernel.hpp"
 
+#include "physics/gather_avx512.hpp"
 #include "physics/pair_lanes.hpp"
 
 #include <cstdint>
@@ -17,7 +18,8 @@ namespace {
 constexpr int kSums = 15;    // B (symmetric, 6) and A (9)
 constexpr int kFields = 10;  // scratch arrays per pair
 
-template <bool Contact, KernelKind K>
+/// Wide: stage 1 by whole records and a compress (gather_avx512.hpp), at the AVX-512 level only.
+template <bool Contact, KernelKind K, bool Wide>
 [[gnu::always_inline]] inline void gradient_particle(Particles& P, const NeighborList& nl,
                                                      const SphParams& sp, PassWorkspace& ws, std::size_t i,
                                                      std::vector<double>& scratch) {
@@ -37,8 +39,15 @@ template <bool Contact, KernelKind K>
     double *VOL = W + cap, *R2 = VOL + cap, *CW = R2 + cap, *F = CW + cap;
 
     // Stage 1: differences of the pairs within the support, in list order (branch-free append).
-    std::uint32_t m = 0;
-    for (std::uint32_t s = s0; s < s1; ++s) {
+    std::uint32_t m = 0, s = s0;
+#if FRAGSPH_ISA_LEVELS
+    if constexpr (Wide) {
+        const avx512::PairColumns col{X, Y, Z, U, V, W, VOL, R2, CW};
+        m = avx512::gather_pairs<Contact>(nodes, me, idx + s0, s1 - s0, skip_r2, col, pair_j + s0, 0);
+        s = s0 + (s1 - s0) / 8 * 8;
+    }
+#endif
+    for (; s < s1; ++s) {  // the list, or what the wide loop left of it
         const std::uint32_t j = idx[s];
         const GradientNode& nb = nodes[j];
         const double dx = me.x - nb.x, dy = me.y - nb.y, dz = me.z - nb.z;
@@ -105,6 +114,7 @@ template <bool Contact, KernelKind K>
 }
 
 /// The block loop; its scratch is per thread and kept, so nothing is allocated once warm.
+template <bool Wide>
 [[gnu::always_inline]] inline void block(Particles& P, const NeighborList& nl, const SphParams& sp,
                                          PassWorkspace& ws, std::size_t i0, std::size_t i1) {
     thread_local std::vector<double> scratch;
@@ -112,27 +122,27 @@ template <bool Contact, KernelKind K>
     const bool c = sp.contact, w = sp.kernel.kind == wendland;
     for (std::size_t i = i0; i < i1; ++i) {
         if (c)
-            w ? gradient_particle<true, wendland>(P, nl, sp, ws, i, scratch)
-              : gradient_particle<true, cubic>(P, nl, sp, ws, i, scratch);
+            w ? gradient_particle<true, wendland, Wide>(P, nl, sp, ws, i, scratch)
+              : gradient_particle<true, cubic, Wide>(P, nl, sp, ws, i, scratch);
         else
-            w ? gradient_particle<false, wendland>(P, nl, sp, ws, i, scratch)
-              : gradient_particle<false, cubic>(P, nl, sp, ws, i, scratch);
+            w ? gradient_particle<false, wendland, Wide>(P, nl, sp, ws, i, scratch)
+              : gradient_particle<false, cubic, Wide>(P, nl, sp, ws, i, scratch);
     }
 }
 
 void block_baseline(Particles& P, const NeighborList& nl, const SphParams& sp, PassWorkspace& ws,
                     std::size_t i0, std::size_t i1) {
-    block(P, nl, sp, ws, i0, i1);
+    block<false>(P, nl, sp, ws, i0, i1);
 }
 
 #if FRAGSPH_ISA_LEVELS
 [[gnu::target("arch=x86-64-v3")]] void block_v3(Particles& P, const NeighborList& nl, const SphParams& sp,
                                                 PassWorkspace& ws, std::size_t i0, std::size_t i1) {
-    block(P, nl, sp, ws, i0, i1);
+    block<false>(P, nl, sp, ws, i0, i1);
 }
 [[gnu::target("arch=x86-64-v4")]] void block_v4(Particles& P, const NeighborList& nl, const SphParams& sp,
                                                 PassWorkspace& ws, std::size_t i0, std::size_t i1) {
-    block(P, nl, sp, ws, i0, i1);
+    block<true>(P, nl, sp, ws, i0, i1);
 }
 #endif
 

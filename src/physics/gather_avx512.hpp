@@ -1,0 +1,93 @@
+/** @file
+ *  @brief Stage 1 of pass 1 (gradient_kernel.cpp) at the AVX-512 level: the listed neighbours of a particle,
+ *  eight at a time, loaded as whole 64-byte records, transposed into columns, differenced, and compacted to
+ *  the pairs within the support by a compress. The scalar loop it replaces spent ~30 instructions per listed
+ *  pair on loads, stores and the append; this spends ~9. It performs the same IEEE operations in the same
+ *  order as the scalar loop and keeps the same pairs in the same order, so every level gives the same bits
+ *  (test IsaLevels). */
+#pragma once
+
+#include <bit>
+#include <cstdint>
+
+#include "physics/sph_passes.hpp"
+
+#if FRAGSPH_ISA_LEVELS
+// GCC 12 warns on its own AVX-512 headers once their shuffles are inlined (GCC bug 105593, fixed in 13).
+#pragma GCC diagnostic push
+#pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
+#include <immintrin.h>
+#pragma GCC diagnostic pop
+
+namespace fragsph::avx512 {
+
+/// The columns stage 1 fills, each with room for the whole list plus one lane group.
+struct PairColumns {
+    double *x, *y, *z, *u, *v, *w, *vol, *r2, *cw;
+};
+
+/// Eight records as eight columns: c[k] holds field k of records 0..7 (an 8 x 8 transpose in three
+/// rounds of shuffles).
+[[gnu::target("arch=x86-64-v4")]] inline void transpose8(const __m512d n[8], __m512d c[8]) {
+    __m512d t[8], u[8];
+    for (int p = 0; p < 4; ++p) {
+        t[2 * p] = _mm512_unpacklo_pd(n[2 * p], n[2 * p + 1]);      // fields 0 2 4 6 of a record pair
+        t[2 * p + 1] = _mm512_unpackhi_pd(n[2 * p], n[2 * p + 1]);  // fields 1 3 5 7
+    }
+    for (int q = 0; q < 2; ++q) {  // records 0-3, then 4-7
+        __m512d* tq = t + 4 * q;
+        u[4 * q + 0] = _mm512_shuffle_f64x2(tq[0], tq[2], 0x88);  // fields 0, 4
+        u[4 * q + 1] = _mm512_shuffle_f64x2(tq[0], tq[2], 0xDD);  // fields 2, 6
+        u[4 * q + 2] = _mm512_shuffle_f64x2(tq[1], tq[3], 0x88);  // fields 1, 5
+        u[4 * q + 3] = _mm512_shuffle_f64x2(tq[1], tq[3], 0xDD);  // fields 3, 7
+    }
+    c[0] = _mm512_shuffle_f64x2(u[0], u[4], 0x88), c[4] = _mm512_shuffle_f64x2(u[0], u[4], 0xDD);
+    c[2] = _mm512_shuffle_f64x2(u[1], u[5], 0x88), c[6] = _mm512_shuffle_f64x2(u[1], u[5], 0xDD);
+    c[1] = _mm512_shuffle_f64x2(u[2], u[6], 0x88), c[5] = _mm512_shuffle_f64x2(u[2], u[6], 0xDD);
+    c[3] = _mm512_shuffle_f64x2(u[3], u[7], 0x88), c[7] = _mm512_shuffle_f64x2(u[3], u[7], 0xDD);
+}
+
+/// The kept lanes of v, packed to the front, stored at dst (a whole lane group is written).
+[[gnu::target("arch=x86-64-v4")]] inline void put_kept(double* dst, __mmask8 keep, __m512d v) {
+    _mm512_storeu_pd(dst, _mm512_maskz_compress_pd(keep, v));
+}
+
+/// Appends the pairs within skip_r2 among the first (count / 8) * 8 listed neighbours idx[0 ..) of `me` to
+/// the columns from index m on, their indices to pj[m ..), and returns the new m. Each compressed store
+/// writes a whole lane group; the caller's slack of one group absorbs what lies past the kept pairs.
+template <bool Contact>
+[[gnu::target("arch=x86-64-v4")]] inline std::uint32_t gather_pairs(
+    const GradientNode* nodes, const GradientNode& me, const std::uint32_t* idx, std::uint32_t count,
+    double skip_r2, const PairColumns& col, std::uint32_t* pj, std::uint32_t m) {
+    static_assert(sizeof(GradientNode) == 64, "one record per 64-byte load");
+    const __m512d mx = _mm512_set1_pd(me.x), my = _mm512_set1_pd(me.y), mz = _mm512_set1_pd(me.z);
+    const __m512d mvx = _mm512_set1_pd(me.vx), mvy = _mm512_set1_pd(me.vy), mvz = _mm512_set1_pd(me.vz);
+    const __m512d skip = _mm512_set1_pd(skip_r2), two = _mm512_set1_pd(2.0), one = _mm512_set1_pd(1.0);
+    const __m512d mc2 = _mm512_set1_pd(me.contact - 2.0);
+    for (std::uint32_t s = 0; s + 8 <= count; s += 8) {
+        __m512d n[8], c[8];
+        for (int q = 0; q < 8; ++q) n[q] = _mm512_loadu_pd(&nodes[idx[s + q]].x);
+        transpose8(n, c);
+        const __m512d dx = _mm512_sub_pd(mx, c[0]), dy = _mm512_sub_pd(my, c[1]),
+                      dz = _mm512_sub_pd(mz, c[2]);
+        const __m512d r2 =
+            _mm512_add_pd(_mm512_add_pd(_mm512_mul_pd(dx, dx), _mm512_mul_pd(dy, dy)), _mm512_mul_pd(dz, dz));
+        const __mmask8 keep = _mm512_cmp_pd_mask(r2, skip, _CMP_NGT_UQ);  // the scalar loop's !(r2 > skip)
+        put_kept(col.x + m, keep, dx), put_kept(col.y + m, keep, dy), put_kept(col.z + m, keep, dz);
+        put_kept(col.r2 + m, keep, r2), put_kept(col.u + m, keep, _mm512_sub_pd(c[3], mvx));
+        put_kept(col.v + m, keep, _mm512_sub_pd(c[4], mvy)),
+            put_kept(col.w + m, keep, _mm512_sub_pd(c[5], mvz));
+        put_kept(col.vol + m, keep, c[6]);
+        if constexpr (Contact) {
+            const __mmask8 held = _mm512_cmp_pd_mask(c[7], two, _CMP_GE_OQ);
+            put_kept(col.cw + m, keep, _mm512_mask_blend_pd(held, _mm512_mul_pd(c[7], mc2), one));
+        }
+        const __m256i j = _mm256_loadu_si256(reinterpret_cast<const __m256i*>(idx + s));
+        _mm256_storeu_si256(reinterpret_cast<__m256i*>(pj + m), _mm256_maskz_compress_epi32(keep, j));
+        m += static_cast<std::uint32_t>(std::popcount(static_cast<unsigned>(keep)));
+    }
+    return m;
+}
+
+}  // namespace fragsph::avx512
+#endif
