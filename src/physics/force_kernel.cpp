@@ -11,6 +11,7 @@
  *  r_ij^2 and v_ij . g_ij. */
 #include "physics/force_kernel.hpp"
 
+#include "physics/gather_avx512.hpp"
 #include "physics/pair_lanes.hpp"
 
 #include <algorithm>
@@ -22,6 +23,8 @@ namespace {
 
 constexpr int kFields = 10;  // scratch arrays per pair
 
+/// Wide: stage 1 by whole records (gather_avx512.hpp), at the AVX-512 level only.
+template <bool Wide>
 [[gnu::always_inline]] inline double force_particle(Particles& P, const NeighborList& nl, const SphParams& sp,
                                                     const PassWorkspace& ws, std::size_t i,
                                                     std::vector<double>& scratch) {
@@ -41,7 +44,16 @@ constexpr int kFields = 10;  // scratch arrays per pair
     // differences and neighbour fields the viscosity needs, into the scratch.
     const double* Ti = me.T;
     double fsx = 0.0, fsy = 0.0, fsz = 0.0, sux = 0.0, suy = 0.0, suz = 0.0;
-    for (std::uint32_t t = 0; t < m; ++t) {
+    std::uint32_t t = 0;
+#if FRAGSPH_ISA_LEVELS
+    if constexpr (Wide) {
+        double su[3] = {}, fs[3] = {};
+        const avx512::ForceColumns c{DX, DY, DZ, DVX, DVY, DVZ, F, CS, RHO, MASS};
+        t = avx512::gather_force(nodes, me, ws.pair_j.data() + s0, ws.pair_f.data() + s0, m, c, su, fs);
+        sux = su[0], suy = su[1], suz = su[2], fsx = fs[0], fsy = fs[1], fsz = fs[2];
+    }
+#endif
+    for (; t < m; ++t) {  // the pairs, or what the wide loop left of them
         const ForceNode& nb = nodes[ws.pair_j[s0 + t]];
         const double f = ws.pair_f[s0 + t];
         const double dx = me.x - nb.x, dy = me.y - nb.y, dz = me.z - nb.z;
@@ -94,28 +106,29 @@ constexpr int kFields = 10;  // scratch arrays per pair
     return lanes::max(mu_lane);
 }
 
+template <bool Wide>
 [[gnu::always_inline]] inline void block(Particles& P, const NeighborList& nl, const SphParams& sp,
                                          const PassWorkspace& ws, std::vector<double>& mu_max, std::size_t i0,
                                          std::size_t i1) {
     thread_local std::vector<double> scratch;  // per thread, kept: nothing is allocated once warm
-    for (std::size_t i = i0; i < i1; ++i) mu_max[i] = force_particle(P, nl, sp, ws, i, scratch);
+    for (std::size_t i = i0; i < i1; ++i) mu_max[i] = force_particle<Wide>(P, nl, sp, ws, i, scratch);
 }
 
 void block_baseline(Particles& P, const NeighborList& nl, const SphParams& sp, const PassWorkspace& ws,
                     std::vector<double>& mu_max, std::size_t i0, std::size_t i1) {
-    block(P, nl, sp, ws, mu_max, i0, i1);
+    block<false>(P, nl, sp, ws, mu_max, i0, i1);
 }
 
 #if FRAGSPH_ISA_LEVELS
 [[gnu::target("arch=x86-64-v3")]] void block_v3(Particles& P, const NeighborList& nl, const SphParams& sp,
                                                 const PassWorkspace& ws, std::vector<double>& mu_max,
                                                 std::size_t i0, std::size_t i1) {
-    block(P, nl, sp, ws, mu_max, i0, i1);
+    block<false>(P, nl, sp, ws, mu_max, i0, i1);
 }
 [[gnu::target("arch=x86-64-v4")]] void block_v4(Particles& P, const NeighborList& nl, const SphParams& sp,
                                                 const PassWorkspace& ws, std::vector<double>& mu_max,
                                                 std::size_t i0, std::size_t i1) {
-    block(P, nl, sp, ws, mu_max, i0, i1);
+    block<true>(P, nl, sp, ws, mu_max, i0, i1);
 }
 #endif
 

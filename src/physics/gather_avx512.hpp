@@ -1,10 +1,11 @@
 /** @file
- *  @brief Stage 1 of pass 1 (gradient_kernel.cpp) at the AVX-512 level: the listed neighbours of a particle,
- *  eight at a time, loaded as whole 64-byte records, transposed into columns, differenced, and compacted to
- *  the pairs within the support by a compress. The scalar loop it replaces spent ~30 instructions per listed
- *  pair on loads, stores and the append; this spends ~9. It performs the same IEEE operations in the same
- *  order as the scalar loop and keeps the same pairs in the same order, so every level gives the same bits
- *  (test IsaLevels). */
+ *  @brief The scalar first stages of the two pair kernels (gradient_kernel.cpp, force_kernel.cpp) at the
+ *  AVX-512 level: the neighbours of a particle, eight at a time, loaded as whole 64-byte records and
+ *  transposed into columns. Pass 1's loop then forms the differences in vectors and compacts the pairs
+ *  within the support with a compress (~9 instructions per listed pair instead of ~30). Pass 2's forms its
+ *  per-pair terms in vectors and adds them to the stress sums one lane after the other. Both perform the
+ *  same IEEE operations in the same order as the scalar loops, so every level gives the same bits (test
+ *  IsaLevels). */
 #pragma once
 
 #include <bit>
@@ -87,6 +88,60 @@ template <bool Contact>
         m += static_cast<std::uint32_t>(std::popcount(static_cast<unsigned>(keep)));
     }
     return m;
+}
+
+/// The columns of pass 2's scratch that the stage fills (list order, no compaction).
+struct ForceColumns {
+    double *dx, *dy, *dz, *dvx, *dvy, *dvz, *f, *cs, *rho, *mass;
+};
+
+/// One row of T_j u: (T0 ux + T1 uy) + T2 uz, grouped as the scalar expression groups it.
+[[gnu::target("arch=x86-64-v4")]] inline __m512d stress_row(__m512d t0, __m512d t1, __m512d t2, __m512d ux,
+                                                            __m512d uy, __m512d uz) {
+    return _mm512_add_pd(_mm512_add_pd(_mm512_mul_pd(t0, ux), _mm512_mul_pd(t1, uy)), _mm512_mul_pd(t2, uz));
+}
+
+/// Pass 2's stage 1 for the first (count / 8) * 8 pairs (pj, pf) of `me`: fills the columns, and adds to
+/// su the sums of V_j g_ij and to fs those of V_j T_j g_ij, pair after pair in list order as the scalar
+/// loop does. Returns the number of pairs done.
+[[gnu::target("arch=x86-64-v4")]] inline std::uint32_t gather_force(
+    const ForceNode* nodes, const ForceNode& me, const std::uint32_t* pj, const double* pf,
+    std::uint32_t count, const ForceColumns& col, double su[3], double fs[3]) {
+    static_assert(sizeof(ForceNode) == 192, "three 64-byte blocks per record");
+    const __m512d mx = _mm512_set1_pd(me.x), my = _mm512_set1_pd(me.y), mz = _mm512_set1_pd(me.z);
+    const __m512d mvx = _mm512_set1_pd(me.vx), mvy = _mm512_set1_pd(me.vy), mvz = _mm512_set1_pd(me.vz);
+    alignas(64) double lane[6][8];
+    std::uint32_t s = 0;
+    for (; s + 8 <= count; s += 8) {
+        __m512d n[8], a[8], b[8], c[8];
+        for (int q = 0; q < 8; ++q) n[q] = _mm512_load_pd(&nodes[pj[s + q]].x);
+        transpose8(n, a);  // x y z vx vy vz vol mass
+        for (int q = 0; q < 8; ++q) n[q] = _mm512_load_pd(&nodes[pj[s + q]].rho);
+        transpose8(n, b);  // rho cs T0 .. T5
+        for (int q = 0; q < 8; ++q) n[q] = _mm512_load_pd(&nodes[pj[s + q]].T[6]);
+        transpose8(n, c);  // T6 T7 T8 (and padding)
+        const __m512d f = _mm512_loadu_pd(pf + s);
+        const __m512d dx = _mm512_sub_pd(mx, a[0]), dy = _mm512_sub_pd(my, a[1]),
+                      dz = _mm512_sub_pd(mz, a[2]);
+        const __m512d gx = _mm512_mul_pd(dx, f), gy = _mm512_mul_pd(dy, f), gz = _mm512_mul_pd(dz, f);
+        const __m512d ux = _mm512_mul_pd(a[6], gx), uy = _mm512_mul_pd(a[6], gy),
+                      uz = _mm512_mul_pd(a[6], gz);
+        _mm512_store_pd(lane[0], ux), _mm512_store_pd(lane[1], uy), _mm512_store_pd(lane[2], uz);
+        _mm512_store_pd(lane[3], stress_row(b[2], b[3], b[4], ux, uy, uz)),
+            _mm512_store_pd(lane[4], stress_row(b[5], b[6], b[7], ux, uy, uz));
+        _mm512_store_pd(lane[5], stress_row(c[0], c[1], c[2], ux, uy, uz));
+        _mm512_storeu_pd(col.dx + s, dx), _mm512_storeu_pd(col.dy + s, dy), _mm512_storeu_pd(col.dz + s, dz);
+        _mm512_storeu_pd(col.dvx + s, _mm512_sub_pd(mvx, a[3]));
+        _mm512_storeu_pd(col.dvy + s, _mm512_sub_pd(mvy, a[4]));
+        _mm512_storeu_pd(col.dvz + s, _mm512_sub_pd(mvz, a[5]));
+        _mm512_storeu_pd(col.f + s, f), _mm512_storeu_pd(col.mass + s, a[7]);
+        _mm512_storeu_pd(col.rho + s, b[0]), _mm512_storeu_pd(col.cs + s, b[1]);
+        for (int l = 0; l < 8; ++l) {
+            su[0] += lane[0][l], su[1] += lane[1][l], su[2] += lane[2][l];
+            fs[0] += lane[3][l], fs[1] += lane[4][l], fs[2] += lane[5][l];
+        }
+    }
+    return s;
 }
 
 }  // namespace fragsph::avx512

@@ -59,15 +59,16 @@ struct SphParams {
 /// What a neighbour contributes to pass 1: position [m], velocity [m/s], volume m/rho [m^3], and (with
 /// contact planes) its contact code: 2 + holds for a real, holds(source) for a ghost across a contact
 /// plane, 2 for any other ghost.
-struct GradientNode {
+struct alignas(64) GradientNode {
     double x, y, z, vx, vy, vz, vol, contact;
 };
 
 /// What a neighbour contributes to pass 2: position, velocity, volume, mass [kg], density, sound speed,
-/// T = sigma C [Pa] (row-major).
-struct ForceNode {
+/// T = sigma C [Pa] (row-major). Padded to three 64-byte blocks, which the AVX-512 level loads whole.
+struct alignas(64) ForceNode {
     double x, y, z, vx, vy, vz, vol, mass, rho, cs;
     double T[9];
+    double pad[5];
 };
 
 /// Scratch of the passes, kept between steps so that nothing is allocated once warm.
