@@ -8,6 +8,8 @@
 #include <span>
 #include <vector>
 
+#include "core/isa.hpp"
+
 namespace fragsph {
 
 class CellGrid {
@@ -55,8 +57,19 @@ public:
         return m;
     }
 
-    std::size_t n_cells() const { return cell_start_.size() - 1; }
-    double cell_size() const { return cell_; }
+#if FRAGSPH_ISA_LEVELS
+    /// append_within at the AVX-512 level (cell_grid_avx512.cpp): eight candidates at a time, the kept ones
+    /// packed by a compress. The same list in the same order; out needs room for candidate_count(i) + 8.
+    [[gnu::target("arch=x86-64-v4")]] std::uint32_t append_within_v4(std::uint32_t i, double r2max,
+                                                                     std::uint32_t* out) const;
+#endif
+
+    std::size_t n_cells() const {
+        return cell_start_.size() - 1;
+    }
+    double cell_size() const {
+        return cell_;
+    }
 
 private:
     static std::uint64_t key(std::int64_t ix, std::int64_t iy, std::int64_t iz);

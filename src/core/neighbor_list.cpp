@@ -12,6 +12,11 @@
 namespace fragsph {
 
 void NeighborList::build(const Particles& P, const CellGrid& grid, double radius) {
+    build(P, grid, radius, best_isa());
+}
+
+void NeighborList::build(const Particles& P, const CellGrid& grid, double radius, Isa isa) {
+    [[maybe_unused]] const bool wide = FRAGSPH_ISA_LEVELS && isa == Isa::V4;
     const std::size_t n = P.n_real;
     const double r2max = radius * radius;
     offset.resize(n + 1);
@@ -30,11 +35,17 @@ void NeighborList::build(const Particles& P, const CellGrid& grid, double radius
         std::size_t used = 0;
         for (std::size_t i = i0; i < i1; ++i) {
             const auto id = static_cast<std::uint32_t>(i);
-            const std::size_t room = used + grid.candidate_count(id);
+            const std::size_t room = used + grid.candidate_count(id) + 8;  // + one group for the wide scan
             // Grown by an eighth beyond the need: the buffers keep their size between builds, so once warm
             // this seldom zero-fills more than a few entries.
             if (buf.size() < room) buf.resize(room + room / 8);
-            const std::uint32_t m = grid.append_within(id, r2max, buf.data() + used);
+            std::uint32_t* out = buf.data() + used;
+#if FRAGSPH_ISA_LEVELS
+            const std::uint32_t m =
+                wide ? grid.append_within_v4(id, r2max, out) : grid.append_within(id, r2max, out);
+#else
+            const std::uint32_t m = grid.append_within(id, r2max, out);
+#endif
             offset[i + 1] = m, used += m;
         }
 #pragma omp barrier

@@ -73,3 +73,28 @@ TEST(NeighborList, SameListsInTheSameOrderWhateverTheThreadCount) {
     EXPECT_EQ(reused.index, fresh.index);
     EXPECT_GT(fresh.mean_count(), one.mean_count());
 }
+
+// The AVX-512 scan (eight candidates per test, a compress) must give the scalar scan's lists, order
+// included; column ranges of every length exercise its masked last group.
+TEST(NeighborList, SameListsInTheSameOrderAtEveryInstructionSetLevel) {
+    std::mt19937_64 rng(13);
+    std::uniform_real_distribution<double> u(-1.0, 1.0);
+    Particles P;
+    P.resize(1500);
+    P.n_real = 1400;
+    for (std::size_t i = 0; i < P.size(); ++i) P.r.set(i, Vec3(u(rng), u(rng), u(rng)));
+    P.r.set(7, Vec3(40.0, 0.0, 0.0));  // alone in its cells: an empty list
+    const double radius = 0.27;
+    CellGrid g;
+    g.build(P.r.x, P.r.y, P.r.z, radius);
+    NeighborList ref;
+    ref.build(P, g, radius, Isa::Baseline);
+    EXPECT_EQ(ref.count(7), 0u);
+    EXPECT_GT(ref.mean_count(), 10.0);  // ~15.5 points in a sphere of 0.27 at this density, fewer at faces
+    for (Isa isa : supported_isas()) {
+        NeighborList nl;
+        nl.build(P, g, radius, isa);
+        EXPECT_EQ(nl.offset, ref.offset) << isa_name(isa);
+        EXPECT_EQ(nl.index, ref.index) << isa_name(isa);
+    }
+}
