@@ -4,6 +4,7 @@
 #pragma once
 
 #include <Eigen/Eigenvalues>
+#include <cmath>
 
 #include "core/tensor.hpp"
 
@@ -22,7 +23,14 @@ inline Mat3 full_stress(double p, const Sym6& S) {
 }
 
 /// True if the stress state (p, S) reaches the spall strength sigma_p [Pa].
+///
+/// Most particles are far from it, so a bound decides first: the largest principal value of -p I + S is
+/// -p + lambda_max(S) <= -p + |S| (Frobenius norm, which bounds every eigenvalue of a symmetric matrix).
+/// Only where the bound comes within a relative 1e-9 of sigma_p (far above the eigensolver's round-off)
+/// are the principal values computed, so the answer is always the eigensolver's.
 inline bool spalls(double p, const Sym6& S, double sigma_p) {
+    const double s_norm = std::sqrt(ddot_self(S));
+    if (-p + s_norm + 1e-9 * (std::abs(p) + s_norm) < sigma_p) return false;
     return max_principal(full_stress(p, S)) >= sigma_p;
 }
 
