@@ -90,8 +90,11 @@ template <bool Contact, KernelKind K, bool Wide>
     }
     // Pairs with f = 0 (the 1e-9 margin, or a contact pair that let go) are dropped; list order is kept.
     double* pair_f = ws.pair_f.data() + s0;
-    std::uint32_t k = 0;
-    for (std::uint32_t t = 0; t < m; ++t) {
+    std::uint32_t k = 0, t = 0;
+#if FRAGSPH_ISA_LEVELS
+    if constexpr (Wide) k = avx512::compact_pairs(F, m, pair_f, pair_j + s0, t);
+#endif
+    for (; t < m; ++t) {  // the pairs, or what the wide loop left of them
         pair_f[k] = F[t], pair_j[s0 + k] = pair_j[s0 + t];
         k += F[t] != 0.0 ? 1u : 0u;
     }
