@@ -27,6 +27,14 @@ struct BinomialSeries {
         return s;
     }
 };
+/// The series of exponent n, kept per thread: its seven coefficients are a chain of divisions, which every
+/// plastic return would otherwise repeat for the same material.
+const BinomialSeries& series_for(double n) {
+    thread_local BinomialSeries series(n);
+    thread_local double series_n = n;
+    if (!(n == series_n)) series = BinomialSeries(n), series_n = n;
+    return series;
+}
 constexpr double kSeriesMax = 1e-2;  // largest deps / eps_p the series is used for
 constexpr double kSeriesMaxN = 2.0;  // largest exponent n it is used for
 }  // namespace
@@ -70,7 +78,7 @@ ReturnResult radial_return(const YieldModel& ym, const Sym6& S_trial, double eps
     // Once the particle has flowed, an increment is a small fraction of eps_p: (eps_p + d)^n is then
     // eps_p^n (1 + d/eps_p)^n by the series, without a pow per iteration.
     const double series_d = eps_p > 0.0 && ym.n > 0.0 && ym.n <= kSeriesMaxN ? kSeriesMax * eps_p : -1.0;
-    const BinomialSeries one_plus_pow(ym.n);
+    const BinomialSeries& one_plus_pow = series_for(ym.n);
     auto g_and_slope = [&](double d, double& slope) {
         const double ep = eps_p + d;
         const double pw = d <= series_d ? pw0 * one_plus_pow(d / eps_p) : ym.power(ep);
