@@ -7,11 +7,7 @@
 #if FRAGSPH_ISA_LEVELS
 #include <bit>
 
-// GCC 12 warns on its own AVX-512 headers once their intrinsics are inlined (GCC bug 105593, fixed in 13).
-#pragma GCC diagnostic push
-#pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
-#include <immintrin.h>
-#pragma GCC diagnostic pop
+#include "core/intrinsics.hpp"
 
 namespace fragsph {
 

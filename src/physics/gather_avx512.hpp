@@ -14,11 +14,7 @@
 #include "physics/sph_passes.hpp"
 
 #if FRAGSPH_ISA_LEVELS
-// GCC 12 warns on its own AVX-512 headers once their shuffles are inlined (GCC bug 105593, fixed in 13).
-#pragma GCC diagnostic push
-#pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
-#include <immintrin.h>
-#pragma GCC diagnostic pop
+#include "core/intrinsics.hpp"
 
 namespace fragsph::avx512 {
 
