@@ -1,11 +1,14 @@
 /** @file
  *  @brief Per-particle cost of each step phase on the paper's N = 17269 sphere, 200 steps into the impact
  *  (plastic zone, failed particles and ghosts present). Each benchmark reports time per particle
- *  ("per_particle" counter, inverted rate). Run: build/bench/kernels_bench [--benchmark_filter=...]. */
+ *  ("per_particle" counter, inverted rate). The .../level:K variants run the pair kernels and the neighbour
+ *  build at a given instruction-set level (0 baseline, 1 x86-64-v3, 2 x86-64-v4; skipped where the CPU
+ *  lacks it); the plain ones run the best level. Run: build/bench/kernels_bench [--benchmark_filter=...]. */
 #include <benchmark/benchmark.h>
 
 #include "analysis/fragments.hpp"
 #include "core/cell_grid.hpp"
+#include "core/isa.hpp"
 #include "core/neighbor_list.hpp"
 #include "io/config_builder.hpp"
 #include "io/deck.hpp"
@@ -38,6 +41,14 @@ State& state() {
     static State s;
     return s;
 }
+/// The level a ".../level:K" benchmark asks for; false (and the benchmark skipped) if the CPU lacks it.
+bool level_of(benchmark::State& st, Isa& isa) {
+    isa = static_cast<Isa>(st.range(0));
+    for (Isa s : supported_isas())
+        if (s == isa) return true;
+    st.SkipWithError("this CPU lacks the instruction-set level");
+    return false;
+}
 void per_particle(benchmark::State& st, std::size_t n) {
     st.counters["per_particle"] = benchmark::Counter(
         static_cast<double>(n), benchmark::Counter::kIsIterationInvariantRate | benchmark::Counter::kInvert);
@@ -59,6 +70,23 @@ static void BM_NeighborSearch(benchmark::State& st) {
 }
 BENCHMARK(BM_NeighborSearch)->Unit(benchmark::kMillisecond);
 
+static void BM_NeighborSearchAtLevel(benchmark::State& st) {
+    Isa isa;
+    if (!level_of(st, isa)) return;
+    State& s = state();
+    const Particles& P = s.prop.particles();
+    const double reach = (1.0 + s.cfg.prop.sph.skin) * s.cfg.prop.sph.kernel.support();
+    CellGrid grid;
+    NeighborList nl;
+    for (auto _ : st) {
+        grid.build(P.r.x, P.r.y, P.r.z, reach);
+        nl.build(P, grid, reach, isa);
+        benchmark::DoNotOptimize(nl.index.data());
+    }
+    per_particle(st, P.n_real);
+}
+BENCHMARK(BM_NeighborSearchAtLevel)->ArgName("level")->DenseRange(0, 2)->Unit(benchmark::kMillisecond);
+
 static void BM_GradientPass(benchmark::State& st) {
     State& s = state();
     Particles P = s.prop.particles();
@@ -67,6 +95,17 @@ static void BM_GradientPass(benchmark::State& st) {
     per_particle(st, P.n_real);
 }
 BENCHMARK(BM_GradientPass)->Unit(benchmark::kMillisecond);
+
+static void BM_GradientPassAtLevel(benchmark::State& st) {
+    Isa isa;
+    if (!level_of(st, isa)) return;
+    State& s = state();
+    Particles P = s.prop.particles();
+    PassWorkspace ws;
+    for (auto _ : st) gradient_pass(P, s.prop.neighbors(), s.cfg.prop.sph, ws, isa);
+    per_particle(st, P.n_real);
+}
+BENCHMARK(BM_GradientPassAtLevel)->ArgName("level")->DenseRange(0, 2)->Unit(benchmark::kMillisecond);
 
 static void BM_ForcePass(benchmark::State& st) {
     State& s = state();
@@ -78,6 +117,19 @@ static void BM_ForcePass(benchmark::State& st) {
     per_particle(st, P.n_real);
 }
 BENCHMARK(BM_ForcePass)->Unit(benchmark::kMillisecond);
+
+static void BM_ForcePassAtLevel(benchmark::State& st) {
+    Isa isa;
+    if (!level_of(st, isa)) return;
+    State& s = state();
+    Particles P = s.prop.particles();
+    PassWorkspace ws;
+    gradient_pass(P, s.prop.neighbors(), s.cfg.prop.sph, ws);
+    std::vector<double> mu;
+    for (auto _ : st) force_pass(P, s.prop.neighbors(), s.cfg.prop.sph, ws, mu, 0.0, isa);
+    per_particle(st, P.n_real);
+}
+BENCHMARK(BM_ForcePassAtLevel)->ArgName("level")->DenseRange(0, 2)->Unit(benchmark::kMillisecond);
 
 static void BM_ConstitutiveAndFracture(benchmark::State& st) {
     State& s = state();
