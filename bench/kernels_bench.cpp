@@ -55,24 +55,7 @@ void per_particle(benchmark::State& st, std::size_t n) {
 }
 }  // namespace
 
-static void BM_NeighborSearch(benchmark::State& st) {
-    State& s = state();
-    const Particles& P = s.prop.particles();
-    const double reach = (1.0 + s.cfg.prop.sph.skin) * s.cfg.prop.sph.kernel.support();
-    CellGrid grid;
-    NeighborList nl;
-    for (auto _ : st) {
-        grid.build(P.r.x, P.r.y, P.r.z, reach);
-        nl.build(P, grid, reach);
-        benchmark::DoNotOptimize(nl.index.data());
-    }
-    per_particle(st, P.n_real);
-}
-BENCHMARK(BM_NeighborSearch)->Unit(benchmark::kMillisecond);
-
-static void BM_NeighborSearchAtLevel(benchmark::State& st) {
-    Isa isa;
-    if (!level_of(st, isa)) return;
+static void neighbor_search(benchmark::State& st, Isa isa) {
     State& s = state();
     const Particles& P = s.prop.particles();
     const double reach = (1.0 + s.cfg.prop.sph.skin) * s.cfg.prop.sph.kernel.support();
@@ -85,42 +68,16 @@ static void BM_NeighborSearchAtLevel(benchmark::State& st) {
     }
     per_particle(st, P.n_real);
 }
-BENCHMARK(BM_NeighborSearchAtLevel)->ArgName("level")->DenseRange(0, 2)->Unit(benchmark::kMillisecond);
 
-static void BM_GradientPass(benchmark::State& st) {
-    State& s = state();
-    Particles P = s.prop.particles();
-    PassWorkspace ws;
-    for (auto _ : st) gradient_pass(P, s.prop.neighbors(), s.cfg.prop.sph, ws);
-    per_particle(st, P.n_real);
-}
-BENCHMARK(BM_GradientPass)->Unit(benchmark::kMillisecond);
-
-static void BM_GradientPassAtLevel(benchmark::State& st) {
-    Isa isa;
-    if (!level_of(st, isa)) return;
+static void gradient(benchmark::State& st, Isa isa) {
     State& s = state();
     Particles P = s.prop.particles();
     PassWorkspace ws;
     for (auto _ : st) gradient_pass(P, s.prop.neighbors(), s.cfg.prop.sph, ws, isa);
     per_particle(st, P.n_real);
 }
-BENCHMARK(BM_GradientPassAtLevel)->ArgName("level")->DenseRange(0, 2)->Unit(benchmark::kMillisecond);
 
-static void BM_ForcePass(benchmark::State& st) {
-    State& s = state();
-    Particles P = s.prop.particles();
-    PassWorkspace ws;
-    gradient_pass(P, s.prop.neighbors(), s.cfg.prop.sph, ws);
-    std::vector<double> mu;
-    for (auto _ : st) force_pass(P, s.prop.neighbors(), s.cfg.prop.sph, ws, mu);
-    per_particle(st, P.n_real);
-}
-BENCHMARK(BM_ForcePass)->Unit(benchmark::kMillisecond);
-
-static void BM_ForcePassAtLevel(benchmark::State& st) {
-    Isa isa;
-    if (!level_of(st, isa)) return;
+static void force(benchmark::State& st, Isa isa) {
     State& s = state();
     Particles P = s.prop.particles();
     PassWorkspace ws;
@@ -129,7 +86,22 @@ static void BM_ForcePassAtLevel(benchmark::State& st) {
     for (auto _ : st) force_pass(P, s.prop.neighbors(), s.cfg.prop.sph, ws, mu, 0.0, isa);
     per_particle(st, P.n_real);
 }
-BENCHMARK(BM_ForcePassAtLevel)->ArgName("level")->DenseRange(0, 2)->Unit(benchmark::kMillisecond);
+
+/// Each kernel at the best level, and at each level K as .../level:K.
+#define FRAGSPH_BENCH_LEVELS(Name, fn)                     \
+    static void BM_##Name(benchmark::State& st) {          \
+        fn(st, best_isa());                                \
+    }                                                      \
+    BENCHMARK(BM_##Name)->Unit(benchmark::kMillisecond);   \
+    static void BM_##Name##AtLevel(benchmark::State& st) { \
+        Isa isa;                                           \
+        if (level_of(st, isa)) fn(st, isa);                \
+    }                                                      \
+    BENCHMARK(BM_##Name##AtLevel)->ArgName("level")->DenseRange(0, 2)->Unit(benchmark::kMillisecond)
+
+FRAGSPH_BENCH_LEVELS(NeighborSearch, neighbor_search);
+FRAGSPH_BENCH_LEVELS(GradientPass, gradient);
+FRAGSPH_BENCH_LEVELS(ForcePass, force);
 
 static void BM_ConstitutiveAndFracture(benchmark::State& st) {
     State& s = state();
