@@ -62,6 +62,10 @@ public:
     /// packed by a compress. The same list in the same order; out needs room for candidate_count(i) + 8.
     [[gnu::target("arch=x86-64-v4")]] std::uint32_t append_within_v4(std::uint32_t i, double r2max,
                                                                      std::uint32_t* out) const;
+    /// The same at the AVX2 level (cell_grid_avx2.cpp): four candidates at a time; out needs room for
+    /// candidate_count(i) + 8 too.
+    [[gnu::target("arch=x86-64-v3")]] std::uint32_t append_within_v3(std::uint32_t i, double r2max,
+                                                                     std::uint32_t* out) const;
 #endif
 
     std::size_t n_cells() const {

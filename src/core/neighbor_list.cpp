@@ -16,7 +16,7 @@ void NeighborList::build(const Particles& P, const CellGrid& grid, double radius
 }
 
 void NeighborList::build(const Particles& P, const CellGrid& grid, double radius, Isa isa) {
-    [[maybe_unused]] const bool wide = FRAGSPH_ISA_LEVELS && isa == Isa::V4;
+    (void)isa;  // without FRAGSPH_ISA_LEVELS there is only the scalar scan
     const std::size_t n = P.n_real;
     const double r2max = radius * radius;
     offset.resize(n + 1);
@@ -41,8 +41,9 @@ void NeighborList::build(const Particles& P, const CellGrid& grid, double radius
             if (buf.size() < room) buf.resize(room + room / 8);
             std::uint32_t* out = buf.data() + used;
 #if FRAGSPH_ISA_LEVELS
-            const std::uint32_t m =
-                wide ? grid.append_within_v4(id, r2max, out) : grid.append_within(id, r2max, out);
+            const std::uint32_t m = isa == Isa::V4   ? grid.append_within_v4(id, r2max, out)
+                                    : isa == Isa::V3 ? grid.append_within_v3(id, r2max, out)
+                                                     : grid.append_within(id, r2max, out);
 #else
             const std::uint32_t m = grid.append_within(id, r2max, out);
 #endif
