@@ -1,7 +1,8 @@
 /** @file
- *  @brief <immintrin.h> for the AVX-512 code paths (core/cell_grid_avx512.cpp, physics/gather_avx512.hpp).
- *  GCC 12 warns (-Wmaybe-uninitialized) inside its own AVX-512 headers once their shuffles are inlined (GCC
- *  bug 105593, fixed in GCC 13); the warning is silenced for those headers only. */
+ *  @brief <immintrin.h> for the hand-vectorised code paths (core/cell_grid_avx2.cpp,
+ * core/cell_grid_avx512.cpp, physics/gather_avx512.hpp). GCC 12 warns (-Wmaybe-uninitialized) inside its own
+ * AVX-512 headers once their shuffles are inlined (GCC bug 105593, fixed in GCC 13); the warning is silenced
+ * for those headers only. */
 #pragma once
 
 #pragma GCC diagnostic push
