@@ -5,6 +5,7 @@
  *  onto whatever vector width the level has, so every level, and every thread count, gives the same bits. */
 #include "physics/gradient_kernel.hpp"
 
+#include "physics/gather_avx2.hpp"
 #include "physics/gather_avx512.hpp"
 #include "physics/pair_lanes.hpp"
 
@@ -18,8 +19,9 @@ namespace {
 constexpr int kSums = 15;    // B (symmetric, 6) and A (9)
 constexpr int kFields = 10;  // scratch arrays per pair
 
-/// Wide: stage 1 by whole records and a compress (gather_avx512.hpp), at the AVX-512 level only.
-template <bool Contact, KernelKind K, bool Wide>
+/// Level 4 (AVX-512): stage 1 by whole records and a compress (gather_avx512.hpp); level 3 (AVX2): by
+/// records in halves and a permutation table (gather_avx2.hpp); 0: the scalar loop.
+template <bool Contact, KernelKind K, int Level>
 [[gnu::always_inline]] inline void gradient_particle(Particles& P, const NeighborList& nl,
                                                      const SphParams& sp, PassWorkspace& ws, std::size_t i,
                                                      std::vector<double>& scratch) {
@@ -41,10 +43,14 @@ template <bool Contact, KernelKind K, bool Wide>
     // Stage 1: differences of the pairs within the support, in list order (branch-free append).
     std::uint32_t m = 0, s = s0;
 #if FRAGSPH_ISA_LEVELS
-    if constexpr (Wide) {
+    if constexpr (Level == 4) {
         const avx512::PairColumns col{X, Y, Z, U, V, W, VOL, R2, CW};
         m = avx512::gather_pairs<Contact>(nodes, me, idx + s0, s1 - s0, skip_r2, col, pair_j + s0, 0);
         s = s0 + (s1 - s0) / 8 * 8;
+    } else if constexpr (Level == 3) {
+        const avx512::PairColumns col{X, Y, Z, U, V, W, VOL, R2, CW};
+        m = avx2::gather_pairs<Contact>(nodes, me, idx + s0, s1 - s0, skip_r2, col, pair_j + s0, 0);
+        s = s0 + (s1 - s0) / 4 * 4;
     }
 #endif
     for (; s < s1; ++s) {  // the list, or what the wide loop left of it
@@ -92,7 +98,7 @@ template <bool Contact, KernelKind K, bool Wide>
     double* pair_f = ws.pair_f.data() + s0;
     std::uint32_t k = 0, t = 0;
 #if FRAGSPH_ISA_LEVELS
-    if constexpr (Wide) k = avx512::compact_pairs(F, m, pair_f, pair_j + s0, t);
+    if constexpr (Level == 4) k = avx512::compact_pairs(F, m, pair_f, pair_j + s0, t);
 #endif
     for (; t < m; ++t) {  // the pairs, or what the wide loop left of them
         pair_f[k] = F[t], pair_j[s0 + k] = pair_j[s0 + t];
@@ -117,7 +123,7 @@ template <bool Contact, KernelKind K, bool Wide>
 }
 
 /// The block loop; its scratch is per thread and kept, so nothing is allocated once warm.
-template <bool Wide>
+template <int Level>
 [[gnu::always_inline]] inline void block(Particles& P, const NeighborList& nl, const SphParams& sp,
                                          PassWorkspace& ws, std::size_t i0, std::size_t i1) {
     thread_local std::vector<double> scratch;
@@ -125,27 +131,27 @@ template <bool Wide>
     const bool c = sp.contact, w = sp.kernel.kind == wendland;
     for (std::size_t i = i0; i < i1; ++i) {
         if (c)
-            w ? gradient_particle<true, wendland, Wide>(P, nl, sp, ws, i, scratch)
-              : gradient_particle<true, cubic, Wide>(P, nl, sp, ws, i, scratch);
+            w ? gradient_particle<true, wendland, Level>(P, nl, sp, ws, i, scratch)
+              : gradient_particle<true, cubic, Level>(P, nl, sp, ws, i, scratch);
         else
-            w ? gradient_particle<false, wendland, Wide>(P, nl, sp, ws, i, scratch)
-              : gradient_particle<false, cubic, Wide>(P, nl, sp, ws, i, scratch);
+            w ? gradient_particle<false, wendland, Level>(P, nl, sp, ws, i, scratch)
+              : gradient_particle<false, cubic, Level>(P, nl, sp, ws, i, scratch);
     }
 }
 
 void block_baseline(Particles& P, const NeighborList& nl, const SphParams& sp, PassWorkspace& ws,
                     std::size_t i0, std::size_t i1) {
-    block<false>(P, nl, sp, ws, i0, i1);
+    block<0>(P, nl, sp, ws, i0, i1);
 }
 
 #if FRAGSPH_ISA_LEVELS
 [[gnu::target("arch=x86-64-v3")]] void block_v3(Particles& P, const NeighborList& nl, const SphParams& sp,
                                                 PassWorkspace& ws, std::size_t i0, std::size_t i1) {
-    block<false>(P, nl, sp, ws, i0, i1);
+    block<3>(P, nl, sp, ws, i0, i1);
 }
 [[gnu::target("arch=x86-64-v4")]] void block_v4(Particles& P, const NeighborList& nl, const SphParams& sp,
                                                 PassWorkspace& ws, std::size_t i0, std::size_t i1) {
-    block<true>(P, nl, sp, ws, i0, i1);
+    block<4>(P, nl, sp, ws, i0, i1);
 }
 #endif
 

@@ -1,0 +1,96 @@
+/** @file
+ *  @brief Stage 1 of pass 1 (gradient_kernel.cpp) at the AVX2 level (x86-64-v3): the listed neighbours four
+ *  at a time, each 64-byte record loaded as two halves and transposed (4 x 4) into columns; the pairs within
+ *  the support are packed to the front by permutations from a 16-entry table, AVX2 having no compress. The
+ *  same IEEE operations in the same order as the scalar loop and the same pairs in the same order, so every
+ *  level gives the same bits (test IsaLevels). */
+#pragma once
+
+#include <array>
+#include <bit>
+#include <cstdint>
+
+#include "physics/gather_avx512.hpp"  // PairColumns
+#include "physics/sph_passes.hpp"
+
+#if FRAGSPH_ISA_LEVELS
+#include "core/intrinsics.hpp"
+
+namespace fragsph::avx2 {
+
+/// For each 4-bit keep mask, the 32-bit lane order that packs the kept doubles (pairs of 32-bit lanes) to
+/// the front, and the order for the kept 32-bit indices.
+struct PackTables {
+    std::array<std::array<int, 8>, 16> doubles{};
+    std::array<std::array<int, 4>, 16> words{};
+};
+constexpr PackTables pack_tables() {
+    PackTables t;
+    for (int mask = 0; mask < 16; ++mask) {
+        int k = 0;
+        for (int l = 0; l < 4; ++l)
+            if (mask >> l & 1)
+                t.doubles[mask][2 * k] = 2 * l, t.doubles[mask][2 * k + 1] = 2 * l + 1,
+                                    t.words[mask][k++] = l;
+    }
+    return t;
+}
+inline constexpr PackTables kPack = pack_tables();
+
+/// Records r[0..3] (four doubles each) as four columns.
+[[gnu::target("arch=x86-64-v3")]] inline void transpose4(const __m256d r[4], __m256d c[4]) {
+    const __m256d t0 = _mm256_unpacklo_pd(r[0], r[1]), t1 = _mm256_unpackhi_pd(r[0], r[1]);
+    const __m256d t2 = _mm256_unpacklo_pd(r[2], r[3]), t3 = _mm256_unpackhi_pd(r[2], r[3]);
+    c[0] = _mm256_permute2f128_pd(t0, t2, 0x20), c[1] = _mm256_permute2f128_pd(t1, t3, 0x20);
+    c[2] = _mm256_permute2f128_pd(t0, t2, 0x31), c[3] = _mm256_permute2f128_pd(t1, t3, 0x31);
+}
+
+/// The kept lanes of v packed to the front, stored at dst (four doubles are written).
+[[gnu::target("arch=x86-64-v3")]] inline void put_kept(double* dst, __m256i order, __m256d v) {
+    _mm256_storeu_pd(dst, _mm256_castps_pd(_mm256_permutevar8x32_ps(_mm256_castpd_ps(v), order)));
+}
+
+/// As avx512::gather_pairs, for the first (count / 4) * 4 listed neighbours.
+template <bool Contact>
+[[gnu::target("arch=x86-64-v3")]] inline std::uint32_t gather_pairs(
+    const GradientNode* nodes, const GradientNode& me, const std::uint32_t* idx, std::uint32_t count,
+    double skip_r2, const avx512::PairColumns& col, std::uint32_t* pj, std::uint32_t m) {
+    const __m256d mx = _mm256_set1_pd(me.x), my = _mm256_set1_pd(me.y), mz = _mm256_set1_pd(me.z);
+    const __m256d mvx = _mm256_set1_pd(me.vx), mvy = _mm256_set1_pd(me.vy), mvz = _mm256_set1_pd(me.vz);
+    const __m256d skip = _mm256_set1_pd(skip_r2), two = _mm256_set1_pd(2.0), one = _mm256_set1_pd(1.0);
+    const __m256d mc2 = _mm256_set1_pd(me.contact - 2.0);
+    for (std::uint32_t s = 0; s + 4 <= count; s += 4) {
+        __m256d lo[4], hi[4], a[4], b[4];
+        for (int q = 0; q < 4; ++q) {
+            const GradientNode& nb = nodes[idx[s + q]];
+            lo[q] = _mm256_load_pd(&nb.x), hi[q] = _mm256_load_pd(&nb.vy);
+        }
+        transpose4(lo, a);  // x y z vx
+        transpose4(hi, b);  // vy vz vol contact
+        const __m256d dx = _mm256_sub_pd(mx, a[0]), dy = _mm256_sub_pd(my, a[1]),
+                      dz = _mm256_sub_pd(mz, a[2]);
+        const __m256d r2 =
+            _mm256_add_pd(_mm256_add_pd(_mm256_mul_pd(dx, dx), _mm256_mul_pd(dy, dy)), _mm256_mul_pd(dz, dz));
+        const int keep = _mm256_movemask_pd(_mm256_cmp_pd(r2, skip, _CMP_NGT_UQ));  // !(r2 > skip)
+        const __m256i order =
+            _mm256_loadu_si256(reinterpret_cast<const __m256i*>(kPack.doubles[keep].data()));
+        put_kept(col.x + m, order, dx), put_kept(col.y + m, order, dy), put_kept(col.z + m, order, dz);
+        put_kept(col.r2 + m, order, r2), put_kept(col.u + m, order, _mm256_sub_pd(a[3], mvx));
+        put_kept(col.v + m, order, _mm256_sub_pd(b[0], mvy)),
+            put_kept(col.w + m, order, _mm256_sub_pd(b[1], mvz));
+        put_kept(col.vol + m, order, b[2]);
+        if constexpr (Contact) {
+            const __m256d held = _mm256_cmp_pd(b[3], two, _CMP_GE_OQ);
+            put_kept(col.cw + m, order, _mm256_blendv_pd(_mm256_mul_pd(b[3], mc2), one, held));
+        }
+        const __m128i j = _mm_loadu_si128(reinterpret_cast<const __m128i*>(idx + s));
+        const __m128i jorder = _mm_loadu_si128(reinterpret_cast<const __m128i*>(kPack.words[keep].data()));
+        _mm_storeu_si128(reinterpret_cast<__m128i*>(pj + m),
+                         _mm_castps_si128(_mm_permutevar_ps(_mm_castsi128_ps(j), jorder)));
+        m += static_cast<std::uint32_t>(std::popcount(static_cast<unsigned>(keep)));
+    }
+    return m;
+}
+
+}  // namespace fragsph::avx2
+#endif
