@@ -92,5 +92,26 @@ template <bool Contact>
     return m;
 }
 
+/// As avx512::compact_pairs, four pairs at a time: the factors F != 0 and their indices packed to the front.
+[[gnu::target("arch=x86-64-v3")]] inline std::uint32_t compact_pairs(const double* F, std::uint32_t m,
+                                                                     double* pf, std::uint32_t* pj,
+                                                                     std::uint32_t& done) {
+    std::uint32_t k = 0, t = 0;
+    for (; t + 4 <= m; t += 4) {
+        const __m256d f = _mm256_loadu_pd(F + t);
+        const int keep = _mm256_movemask_pd(_mm256_cmp_pd(f, _mm256_setzero_pd(), _CMP_NEQ_UQ));
+        const __m256i order =
+            _mm256_loadu_si256(reinterpret_cast<const __m256i*>(kPack.doubles[keep].data()));
+        const __m128i jorder = _mm_loadu_si128(reinterpret_cast<const __m128i*>(kPack.words[keep].data()));
+        const __m128i j = _mm_loadu_si128(reinterpret_cast<const __m128i*>(pj + t));
+        put_kept(pf + k, order, f);
+        _mm_storeu_si128(reinterpret_cast<__m128i*>(pj + k),
+                         _mm_castps_si128(_mm_permutevar_ps(_mm_castsi128_ps(j), jorder)));
+        k += static_cast<std::uint32_t>(std::popcount(static_cast<unsigned>(keep)));
+    }
+    done = t;
+    return k;
+}
+
 }  // namespace fragsph::avx2
 #endif

@@ -99,6 +99,7 @@ template <bool Contact, KernelKind K, int Level>
     std::uint32_t k = 0, t = 0;
 #if FRAGSPH_ISA_LEVELS
     if constexpr (Level == 4) k = avx512::compact_pairs(F, m, pair_f, pair_j + s0, t);
+    if constexpr (Level == 3) k = avx2::compact_pairs(F, m, pair_f, pair_j + s0, t);
 #endif
     for (; t < m; ++t) {  // the pairs, or what the wide loop left of them
         pair_f[k] = F[t], pair_j[s0 + k] = pair_j[s0 + t];
