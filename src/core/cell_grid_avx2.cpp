@@ -1,31 +1,14 @@
 /** @file
  *  @brief The candidate scan of the neighbour build at the AVX2 level (x86-64-v3): four candidates share
  *  one distance test, and the kept indices are packed in order by a permutation from a 16-entry table
- *  (AVX2 has no compress). The last few candidates of a column range take the scalar loop. Same IEEE
- *  operations, same lists as the scalar scan. */
+ *  (core/pack_avx2.hpp; AVX2 has no compress). The last few candidates of a column range take the scalar
+ * loop. Same IEEE operations, same lists as the scalar scan. */
 #include "core/cell_grid.hpp"
 
 #if FRAGSPH_ISA_LEVELS
-#include <array>
-#include <bit>
-
-#include "core/intrinsics.hpp"
+#include "core/pack_avx2.hpp"
 
 namespace fragsph {
-
-namespace {
-/// For each 4-bit keep mask, the lane order that packs the kept lanes to the front.
-constexpr std::array<std::array<int, 4>, 16> pack_order() {
-    std::array<std::array<int, 4>, 16> t{};
-    for (int mask = 0; mask < 16; ++mask) {
-        int k = 0;
-        for (int l = 0; l < 4; ++l)
-            if (mask >> l & 1) t[mask][k++] = l;
-    }
-    return t;
-}
-constexpr auto kPackOrder = pack_order();
-}  // namespace
 
 std::uint32_t CellGrid::append_within_v3(std::uint32_t i, double r2max, std::uint32_t* out) const {
     const std::uint32_t c = cell_of_[i], si = slot_of_[i];
@@ -46,12 +29,7 @@ std::uint32_t CellGrid::append_within_v3(std::uint32_t i, double r2max, std::uin
             const __m128i j = _mm_loadu_si128(reinterpret_cast<const __m128i*>(order_.data() + s));
             const int near = _mm256_movemask_pd(_mm256_cmp_pd(d2, r2, _CMP_LT_OQ));
             const int is_self = _mm_movemask_ps(_mm_castsi128_ps(_mm_cmpeq_epi32(j, self)));
-            const int keep = near & ~is_self;
-            const auto& order = kPackOrder[static_cast<std::size_t>(keep)];
-            const __m128i perm = _mm_setr_epi32(order[0], order[1], order[2], order[3]);
-            _mm_storeu_si128(reinterpret_cast<__m128i*>(out + m),
-                             _mm_castps_si128(_mm_permutevar_ps(_mm_castsi128_ps(j), perm)));
-            m += static_cast<std::uint32_t>(std::popcount(static_cast<unsigned>(keep)));
+            m += avx2::put_kept(out + m, near & ~is_self, j);
         }
         for (; s < hi; ++s) {  // the scalar scan's arithmetic for the rest of the range
             const double dx = xs - sx_[s], dy = ys - sy_[s], dz = zs - sz_[s];

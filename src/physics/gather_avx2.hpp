@@ -6,36 +6,15 @@
  *  level gives the same bits (test IsaLevels). */
 #pragma once
 
-#include <array>
-#include <bit>
 #include <cstdint>
 
 #include "physics/gather_avx512.hpp"  // PairColumns
 #include "physics/sph_passes.hpp"
 
 #if FRAGSPH_ISA_LEVELS
-#include "core/intrinsics.hpp"
+#include "core/pack_avx2.hpp"
 
 namespace fragsph::avx2 {
-
-/// For each 4-bit keep mask, the 32-bit lane order that packs the kept doubles (pairs of 32-bit lanes) to
-/// the front, and the order for the kept 32-bit indices.
-struct PackTables {
-    std::array<std::array<int, 8>, 16> doubles{};
-    std::array<std::array<int, 4>, 16> words{};
-};
-constexpr PackTables pack_tables() {
-    PackTables t;
-    for (int mask = 0; mask < 16; ++mask) {
-        int k = 0;
-        for (int l = 0; l < 4; ++l)
-            if (mask >> l & 1)
-                t.doubles[mask][2 * k] = 2 * l, t.doubles[mask][2 * k + 1] = 2 * l + 1,
-                                    t.words[mask][k++] = l;
-    }
-    return t;
-}
-inline constexpr PackTables kPack = pack_tables();
 
 /// Records r[0..3] (four doubles each) as four columns.
 [[gnu::target("arch=x86-64-v3")]] inline void transpose4(const __m256d r[4], __m256d c[4]) {
@@ -43,11 +22,6 @@ inline constexpr PackTables kPack = pack_tables();
     const __m256d t2 = _mm256_unpacklo_pd(r[2], r[3]), t3 = _mm256_unpackhi_pd(r[2], r[3]);
     c[0] = _mm256_permute2f128_pd(t0, t2, 0x20), c[1] = _mm256_permute2f128_pd(t1, t3, 0x20);
     c[2] = _mm256_permute2f128_pd(t0, t2, 0x31), c[3] = _mm256_permute2f128_pd(t1, t3, 0x31);
-}
-
-/// The kept lanes of v packed to the front, stored at dst (four doubles are written).
-[[gnu::target("arch=x86-64-v3")]] inline void put_kept(double* dst, __m256i order, __m256d v) {
-    _mm256_storeu_pd(dst, _mm256_castps_pd(_mm256_permutevar8x32_ps(_mm256_castpd_ps(v), order)));
 }
 
 /// As avx512::gather_pairs, for the first (count / 4) * 4 listed neighbours.
@@ -72,8 +46,7 @@ template <bool Contact>
         const __m256d r2 =
             _mm256_add_pd(_mm256_add_pd(_mm256_mul_pd(dx, dx), _mm256_mul_pd(dy, dy)), _mm256_mul_pd(dz, dz));
         const int keep = _mm256_movemask_pd(_mm256_cmp_pd(r2, skip, _CMP_NGT_UQ));  // !(r2 > skip)
-        const __m256i order =
-            _mm256_loadu_si256(reinterpret_cast<const __m256i*>(kPack.doubles[keep].data()));
+        const __m256i order = double_order(keep);
         put_kept(col.x + m, order, dx), put_kept(col.y + m, order, dy), put_kept(col.z + m, order, dz);
         put_kept(col.r2 + m, order, r2), put_kept(col.u + m, order, _mm256_sub_pd(a[3], mvx));
         put_kept(col.v + m, order, _mm256_sub_pd(b[0], mvy)),
@@ -83,11 +56,7 @@ template <bool Contact>
             const __m256d held = _mm256_cmp_pd(b[3], two, _CMP_GE_OQ);
             put_kept(col.cw + m, order, _mm256_blendv_pd(_mm256_mul_pd(b[3], mc2), one, held));
         }
-        const __m128i j = _mm_loadu_si128(reinterpret_cast<const __m128i*>(idx + s));
-        const __m128i jorder = _mm_loadu_si128(reinterpret_cast<const __m128i*>(kPack.words[keep].data()));
-        _mm_storeu_si128(reinterpret_cast<__m128i*>(pj + m),
-                         _mm_castps_si128(_mm_permutevar_ps(_mm_castsi128_ps(j), jorder)));
-        m += static_cast<std::uint32_t>(std::popcount(static_cast<unsigned>(keep)));
+        m += put_kept(pj + m, keep, _mm_loadu_si128(reinterpret_cast<const __m128i*>(idx + s)));
     }
     return m;
 }
@@ -100,14 +69,10 @@ template <bool Contact>
     for (; t + 4 <= m; t += 4) {
         const __m256d f = _mm256_loadu_pd(F + t);
         const int keep = _mm256_movemask_pd(_mm256_cmp_pd(f, _mm256_setzero_pd(), _CMP_NEQ_UQ));
-        const __m256i order =
-            _mm256_loadu_si256(reinterpret_cast<const __m256i*>(kPack.doubles[keep].data()));
-        const __m128i jorder = _mm_loadu_si128(reinterpret_cast<const __m128i*>(kPack.words[keep].data()));
+        const __m256i order = double_order(keep);
         const __m128i j = _mm_loadu_si128(reinterpret_cast<const __m128i*>(pj + t));
         put_kept(pf + k, order, f);
-        _mm_storeu_si128(reinterpret_cast<__m128i*>(pj + k),
-                         _mm_castps_si128(_mm_permutevar_ps(_mm_castsi128_ps(j), jorder)));
-        k += static_cast<std::uint32_t>(std::popcount(static_cast<unsigned>(keep)));
+        k += put_kept(pj + k, keep, j);
     }
     done = t;
     return k;
