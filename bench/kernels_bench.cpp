@@ -82,7 +82,7 @@ static void force(benchmark::State& st, Isa isa) {
     Particles P = s.prop.particles();
     PassWorkspace ws;
     gradient_pass(P, s.prop.neighbors(), s.cfg.prop.sph, ws);
-    std::vector<double> mu;
+    Field mu;
     for (auto _ : st) force_pass(P, s.prop.neighbors(), s.cfg.prop.sph, ws, mu, 0.0, isa);
     per_particle(st, P.n_real);
 }

@@ -6,23 +6,24 @@
 #include <cstdint>
 #include <vector>
 
+#include "core/aligned_allocator.hpp"
 #include "core/tensor.hpp"
 
 namespace fragsph {
 
 /// Three components of a vector field, one contiguous array each.
 struct VecField {
-    std::vector<double> x, y, z;
+    Field x, y, z;
     void resize(std::size_t n) { x.resize(n), y.resize(n), z.resize(n); }
     Vec3 get(std::size_t i) const { return {x[i], y[i], z[i]}; }
     void set(std::size_t i, const Vec3& v) { x[i] = v.x(), y[i] = v.y(), z[i] = v.z(); }
     /// The component along axis a (0 = x, 1 = y, 2 = z).
-    const std::vector<double>& axis(int a) const { return a == 0 ? x : (a == 1 ? y : z); }
+    const Field& axis(int a) const { return a == 0 ? x : (a == 1 ? y : z); }
 };
 
 /// Six components of a symmetric tensor field (xx, yy, zz, xy, xz, yz), one array each.
 struct SymField {
-    std::array<std::vector<double>, 6> c;
+    std::array<Field, 6> c;
     void resize(std::size_t n) {
         for (auto& v : c) v.resize(n);
     }
@@ -34,7 +35,7 @@ struct SymField {
 
 /// Nine components of a general 3x3 tensor field, row-major, one array each.
 struct MatField {
-    std::array<std::vector<double>, 9> c;
+    std::array<Field, 9> c;
     void resize(std::size_t n) {
         for (auto& v : c) v.resize(n);
     }
@@ -56,28 +57,28 @@ struct Particles {
     // --- state (integrated) ---
     VecField r;                     ///< position [m]
     VecField v;                     ///< velocity [m/s]
-    std::vector<double> mass;       ///< mass [kg], constant
-    std::vector<double> rho;        ///< density [kg/m^3]
-    std::vector<double> e;          ///< specific internal energy [J/kg], zero at the reference state
+    Field mass;                     ///< mass [kg], constant
+    Field rho;                      ///< density [kg/m^3]
+    Field e;                        ///< specific internal energy [J/kg], zero at the reference state
     SymField S;                     ///< deviatoric stress [Pa]
-    std::vector<double> eps_p;      ///< equivalent plastic strain [-]
+    Field eps_p;                    ///< equivalent plastic strain [-]
     std::vector<uint8_t> failed;    ///< 1 once the particle has fractured (permanent)
     std::vector<uint8_t> released;  ///< 1 while the particle has let go of the contact planes
     VecField hourglass_acc;  ///< accumulated hourglass-penalty acceleration [m/s^2], reals; empty if off
 
     // --- derived each evaluation ---
-    std::vector<double> p;         ///< pressure [Pa] (failed particles: >= 0)
-    std::vector<double> cs;        ///< longitudinal sound speed [m/s]
-    std::vector<double> eps_rate;  ///< equivalent plastic strain rate of the last return [1/s]
-    MatField corr;                 ///< kernel-gradient correction matrix C_i (identity if uncorrected)
-    MatField L;                    ///< velocity gradient dv_a/dx_b [1/s]
-    MatField T;                    ///< sigma C_i, the stress as the force pass contracts it [Pa]
+    Field p;         ///< pressure [Pa] (failed particles: >= 0)
+    Field cs;        ///< longitudinal sound speed [m/s]
+    Field eps_rate;  ///< equivalent plastic strain rate of the last return [1/s]
+    MatField corr;   ///< kernel-gradient correction matrix C_i (identity if uncorrected)
+    MatField L;      ///< velocity gradient dv_a/dx_b [1/s]
+    MatField T;      ///< sigma C_i, the stress as the force pass contracts it [Pa]
 
     // --- rates ---
-    VecField acc;              ///< dv/dt [m/s^2]
-    std::vector<double> drho;  ///< drho/dt [kg/m^3/s]
-    std::vector<double> de;    ///< de/dt [W/kg]
-    SymField dS;               ///< dS/dt (Jaumann, elastic trial) [Pa/s]
+    VecField acc;  ///< dv/dt [m/s^2]
+    Field drho;    ///< drho/dt [kg/m^3/s]
+    Field de;      ///< de/dt [W/kg]
+    SymField dS;   ///< dS/dt (Jaumann, elastic trial) [Pa/s]
 
     // --- ghosts ---
     std::vector<uint32_t> ghost_src;     ///< for ghost g: index of its real source (size() - n_real entries)

@@ -179,7 +179,7 @@ void check_planes_against_body(const Deck& d, const RunConfig& cfg, const Partic
     const auto& planes = cfg.prop.planes;
     for (std::size_t q = 0; q < planes.size(); ++q) {
         const auto& pl = planes[q];
-        const std::vector<double>& x = P.r.axis(pl.axis);
+        const Field& x = P.r.axis(pl.axis);
         bool below = false, above = false;
         for (std::size_t i = 0; i < P.n_real; ++i) (x[i] < pl.position ? below : above) = true;
         if (below && above)

@@ -108,26 +108,26 @@ template <bool Wide>
 
 template <bool Wide>
 [[gnu::always_inline]] inline void block(Particles& P, const NeighborList& nl, const SphParams& sp,
-                                         const PassWorkspace& ws, std::vector<double>& mu_max, std::size_t i0,
+                                         const PassWorkspace& ws, Field& mu_max, std::size_t i0,
                                          std::size_t i1) {
     thread_local std::vector<double> scratch;  // per thread, kept: nothing is allocated once warm
     for (std::size_t i = i0; i < i1; ++i) mu_max[i] = force_particle<Wide>(P, nl, sp, ws, i, scratch);
 }
 
 void block_baseline(Particles& P, const NeighborList& nl, const SphParams& sp, const PassWorkspace& ws,
-                    std::vector<double>& mu_max, std::size_t i0, std::size_t i1) {
+                    Field& mu_max, std::size_t i0, std::size_t i1) {
     block<false>(P, nl, sp, ws, mu_max, i0, i1);
 }
 
 #if FRAGSPH_ISA_LEVELS
 [[gnu::target("arch=x86-64-v3")]] void block_v3(Particles& P, const NeighborList& nl, const SphParams& sp,
-                                                const PassWorkspace& ws, std::vector<double>& mu_max,
-                                                std::size_t i0, std::size_t i1) {
+                                                const PassWorkspace& ws, Field& mu_max, std::size_t i0,
+                                                std::size_t i1) {
     block<false>(P, nl, sp, ws, mu_max, i0, i1);
 }
 [[gnu::target("arch=x86-64-v4")]] void block_v4(Particles& P, const NeighborList& nl, const SphParams& sp,
-                                                const PassWorkspace& ws, std::vector<double>& mu_max,
-                                                std::size_t i0, std::size_t i1) {
+                                                const PassWorkspace& ws, Field& mu_max, std::size_t i0,
+                                                std::size_t i1) {
     block<true>(P, nl, sp, ws, mu_max, i0, i1);
 }
 #endif
@@ -135,7 +135,7 @@ void block_baseline(Particles& P, const NeighborList& nl, const SphParams& sp, c
 }  // namespace
 
 void force_block(Isa isa, Particles& P, const NeighborList& nl, const SphParams& sp, const PassWorkspace& ws,
-                 std::vector<double>& mu_max, std::size_t i0, std::size_t i1) {
+                 Field& mu_max, std::size_t i0, std::size_t i1) {
 #if FRAGSPH_ISA_LEVELS
     if (isa == Isa::V4) return block_v4(P, nl, sp, ws, mu_max, i0, i1);
     if (isa == Isa::V3) return block_v3(P, nl, sp, ws, mu_max, i0, i1);

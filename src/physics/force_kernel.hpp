@@ -38,6 +38,6 @@ inline PairViscosity monaghan_viscosity(double h, double eta2, double alpha, dou
 /// Pass 2 for the real particles [i0, i1): P.acc, the viscous heating added to P.de, and mu_max. Reads
 /// ws.force and the compacted pairs of pass 1. Identical results at every isa.
 void force_block(Isa isa, Particles& P, const NeighborList& nl, const SphParams& sp, const PassWorkspace& ws,
-                 std::vector<double>& mu_max, std::size_t i0, std::size_t i1);
+                 Field& mu_max, std::size_t i0, std::size_t i1);
 
 }  // namespace fragsph

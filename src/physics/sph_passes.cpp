@@ -112,7 +112,7 @@ std::array<double, 6> particle_art_stress(const Particles& P, const SphParams& s
 /// The pass-2 loop over the reals (inside a parallel region), with or without the hourglass penalty.
 template <bool ArtStress>
 void run_force_kernels(Particles& P, const NeighborList& nl, const SphParams& sp, const PassWorkspace& ws,
-                       std::vector<double>& mu_max, double penalty_step, Isa isa) {
+                       Field& mu_max, double penalty_step, Isa isa) {
     const std::size_t n = P.n_real;
     if (sp.hourglass > 0.0) {
 #pragma omp for schedule(static)
@@ -163,13 +163,13 @@ void gradient_pass(Particles& P, const NeighborList& nl, const SphParams& sp, Pa
     }
 }
 
-void force_pass(Particles& P, const NeighborList& nl, const SphParams& sp, PassWorkspace& ws,
-                std::vector<double>& mu_max, double penalty_step) {
+void force_pass(Particles& P, const NeighborList& nl, const SphParams& sp, PassWorkspace& ws, Field& mu_max,
+                double penalty_step) {
     force_pass(P, nl, sp, ws, mu_max, penalty_step, best_isa());
 }
 
-void force_pass(Particles& P, const NeighborList& nl, const SphParams& sp, PassWorkspace& ws,
-                std::vector<double>& mu_max, double penalty_step, Isa isa) {
+void force_pass(Particles& P, const NeighborList& nl, const SphParams& sp, PassWorkspace& ws, Field& mu_max,
+                double penalty_step, Isa isa) {
     const std::size_t n = P.n_real, nt = P.size();
     ws.force.resize(nt);
     if (sp.art_stress > 0.0) ws.art.resize(nt);

@@ -101,9 +101,9 @@ void gradient_pass(Particles& P, const NeighborList& nl, const SphParams& sp, Pa
 /// and adds P.hourglass_acc to P.acc; it then reads P.L of the ghosts too (sync_ghosts with the gradient).
 /// Without artificial stress and penalty it runs at the best instruction-set level; the overload with isa
 /// runs a given level (every level gives the same bits).
-void force_pass(Particles& P, const NeighborList& nl, const SphParams& sp, PassWorkspace& ws,
-                std::vector<double>& mu_max, double penalty_step = 0.0);
-void force_pass(Particles& P, const NeighborList& nl, const SphParams& sp, PassWorkspace& ws,
-                std::vector<double>& mu_max, double penalty_step, Isa isa);
+void force_pass(Particles& P, const NeighborList& nl, const SphParams& sp, PassWorkspace& ws, Field& mu_max,
+                double penalty_step = 0.0);
+void force_pass(Particles& P, const NeighborList& nl, const SphParams& sp, PassWorkspace& ws, Field& mu_max,
+                double penalty_step, Isa isa);
 
 }  // namespace fragsph

@@ -101,9 +101,9 @@ void update_plane_contact(Particles& P, const std::vector<SymmetryPlane>& planes
     constexpr int diagonal[3] = {0, 3, 5};  // S_xx, S_yy, S_zz in the Sym6 order (xx, xy, xz, yy, yz, zz)
     for (const SymmetryPlane& pl : planes) {
         if (!pl.contact) continue;
-        const std::vector<double>& x = P.r.axis(pl.axis);
-        const std::vector<double>& v = P.v.axis(pl.axis);
-        const std::vector<double>& s_nn = P.S.c[diagonal[pl.axis]];
+        const Field& x = P.r.axis(pl.axis);
+        const Field& v = P.v.axis(pl.axis);
+        const Field& s_nn = P.S.c[diagonal[pl.axis]];
 #pragma omp parallel for schedule(static)
         for (std::size_t i = 0; i < n; ++i) {
             const double d = x[i] - pl.position;  // signed distance, positive on the body's side

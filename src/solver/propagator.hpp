@@ -69,7 +69,7 @@ private:
     Particles P_;
     CellGrid grid_;
     NeighborList nl_;
-    std::vector<double> mu_max_;
+    Field mu_max_;
     PassWorkspace ws_;
     ListGuard guard_;  // decides when the lists must be rebuilt
     bool built_ = false;
@@ -80,11 +80,11 @@ private:
 
     // State and rates at the start of the step (n), for the corrector.
     VecField v0_, a0_;
-    std::vector<double> rho0_, e0_, drho0_, de0_, epsp0_;
+    Field rho0_, e0_, drho0_, de0_, epsp0_;
     SymField S0_, dS0_;
     // Johnson-Cook eps_p^n at the step-start eps_p, kept while eps_p does not change (it changes only
     // where the particle flows): most returns are elastic checks, and this is their pow.
-    std::vector<double> pw_, pw_eps_;
+    Field pw_, pw_eps_;
     double power(std::size_t i) const { return pw_.empty() ? 0.0 : pw_[i]; }
     /// Distance from a plane within which a particle has ghosts, and the list radius: support + skin.
     double ghost_reach() const { return (1.0 + cfg_.sph.skin) * cfg_.sph.kernel.support(); }

@@ -22,7 +22,7 @@ struct PenaltySetup {
     NeighborList nl;
     SphParams sp;
     PassWorkspace ws;
-    std::vector<double> mu;
+    Field mu;
 
     explicit PenaltySetup(double D) {
         P = make_particles(make_sphere(D, a, 0.0, Vec3(0, 0, 1)), a, 2700.0, Vec3::Zero());

@@ -53,8 +53,8 @@ Set jittered_sphere(KernelKind kind, bool contact = false) {
     s.nl.build(s.P, g, reach);
     return s;
 }
-template <class T>
-bool same_bits(const std::vector<T>& a, const std::vector<T>& b) {
+template <class T, class A>
+bool same_bits(const std::vector<T, A>& a, const std::vector<T, A>& b) {
     return a.size() == b.size() && std::memcmp(a.data(), b.data(), a.size() * sizeof(T)) == 0;
 }
 }  // namespace
@@ -133,7 +133,7 @@ TEST(IsaLevels, ForcePassGivesTheSameBitsAtEveryLevelAndThePairLoopValues) {
     }
     PassWorkspace ws;
     gradient_pass(s.P, s.nl, s.sp, ws);
-    std::vector<double> mu_ref, mu;
+    Field mu_ref, mu;
     std::fill(s.P.de.begin(), s.P.de.end(), 0.0);
     force_pass(s.P, s.nl, s.sp, ws, mu_ref, 0.0, Isa::Baseline);
     const Particles ref = s.P;

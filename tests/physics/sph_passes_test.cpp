@@ -69,7 +69,7 @@ TEST(ForcePass, UniformStressGivesNoInteriorForce) {
         s.P.cs[i] = 5000.0;
         s.P.de[i] = 0.0;
     }
-    std::vector<double> mu;
+    Field mu;
     force_pass(s.P, s.nl, s.sp, s.ws, mu);
     Vec3 c = Vec3::Zero();
     for (std::size_t i = 0; i < s.P.n_real; ++i) c += s.P.r.get(i);
