@@ -26,7 +26,7 @@ fragsph_test(solver_unit_tests solver/list_guard_test.cpp solver/settle_tol_test
 
 # Solver verification: heavier, run once with 2 threads (thread independence is its own test).
 add_executable(solver_tests solver/planar_impact_test.cpp solver/waves_test.cpp solver/taylor_bar_test.cpp solver/rings_test.cpp solver/contact_plane_test.cpp solver/conservation_test.cpp solver/behaviour_test.cpp
-  solver/health_test.cpp support/deck_run.cpp)
+  solver/health_test.cpp solver/memory_use_test.cpp support/deck_run.cpp)
 target_link_libraries(solver_tests PRIVATE fragsph_lib GTest::gtest_main)
 target_include_directories(solver_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_definitions(solver_tests PRIVATE FRAGSPH_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

@@ -2,6 +2,8 @@
  *  @brief Sorted cell list implementation. */
 #include "core/cell_grid.hpp"
 
+#include "core/heap_bytes.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <numeric>
@@ -90,6 +92,11 @@ void CellGrid::build(std::span<const double> x, std::span<const double> y, std::
                                       static_cast<std::uint32_t>(hi - sorted_keys_.begin())};
             }
     }
+}
+
+std::size_t CellGrid::heap_bytes() const {
+    return fragsph::heap_bytes(keys_, order_, merged_, sorted_keys_, cell_start_, cell_of_, slot_of_, sx_,
+                               sy_, sz_, ranges_);
 }
 
 }  // namespace fragsph

@@ -74,6 +74,7 @@ public:
     double cell_size() const {
         return cell_;
     }
+    std::size_t heap_bytes() const;
 
 private:
     static std::uint64_t key(std::int64_t ix, std::int64_t iy, std::int64_t iz);

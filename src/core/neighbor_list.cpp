@@ -64,4 +64,8 @@ double NeighborList::mean_count() const {
     return n == 0 ? 0.0 : static_cast<double>(offset[n]) / static_cast<double>(n);
 }
 
+std::size_t NeighborList::heap_bytes() const {
+    return fragsph::heap_bytes(offset, index, scratch_);
+}
+
 }  // namespace fragsph

@@ -25,6 +25,8 @@ struct NeighborList {
 
     std::size_t count(std::size_t i) const { return offset[i + 1] - offset[i]; }
     double mean_count() const;
+    /// Heap bytes of the lists and of the other threads' build buffers.
+    std::size_t heap_bytes() const;
 
 private:
     std::vector<std::vector<std::uint32_t>> scratch_;  // lists of threads 1.. in the last build

@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "core/aligned_allocator.hpp"
+#include "core/heap_bytes.hpp"
 #include "core/tensor.hpp"
 
 namespace fragsph {
@@ -19,6 +20,7 @@ struct VecField {
     void set(std::size_t i, const Vec3& v) { x[i] = v.x(), y[i] = v.y(), z[i] = v.z(); }
     /// The component along axis a (0 = x, 1 = y, 2 = z).
     const Field& axis(int a) const { return a == 0 ? x : (a == 1 ? y : z); }
+    std::size_t heap_bytes() const { return fragsph::heap_bytes(x, y, z); }
 };
 
 /// Six components of a symmetric tensor field (xx, yy, zz, xy, xz, yz), one array each.
@@ -30,6 +32,11 @@ struct SymField {
     Sym6 get(std::size_t i) const { return {c[0][i], c[1][i], c[2][i], c[3][i], c[4][i], c[5][i]}; }
     void set(std::size_t i, const Sym6& s) {
         for (int k = 0; k < 6; ++k) c[k][i] = s[k];
+    }
+    std::size_t heap_bytes() const {
+        std::size_t n = 0;
+        for (const auto& v : c) n += fragsph::heap_bytes(v);
+        return n;
     }
 };
 
@@ -46,6 +53,11 @@ struct MatField {
     }
     void set(std::size_t i, const Mat3& m) {
         for (int k = 0; k < 9; ++k) c[k][i] = m(k / 3, k % 3);
+    }
+    std::size_t heap_bytes() const {
+        std::size_t n = 0;
+        for (const auto& v : c) n += fragsph::heap_bytes(v);
+        return n;
     }
 };
 
@@ -87,6 +99,15 @@ struct Particles {
     VecField ghost_offset;               ///< for ghost g: r_g = flip(r_src) + offset [m]
 
     std::size_t size() const { return mass.size(); }
+    /// Heap bytes of every array, ghosts' entries included.
+    std::size_t heap_bytes() const {
+        using fragsph::heap_bytes;
+        return r.heap_bytes() + v.heap_bytes() + S.heap_bytes() + hourglass_acc.heap_bytes() +
+               corr.heap_bytes() + L.heap_bytes() + T.heap_bytes() + acc.heap_bytes() + dS.heap_bytes() +
+               ghost_offset.heap_bytes() +
+               heap_bytes(mass, rho, e, eps_p, failed, released, p, cs, eps_rate, drho, de, ghost_src,
+                          ghost_flip, ghost_contact);
+    }
     std::size_t n_ghost() const { return size() - n_real; }
 
     /// Resizes every per-particle array to n (reals + ghosts); capacity is kept, so no allocation once warm.

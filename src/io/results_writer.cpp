@@ -51,6 +51,11 @@ nlohmann::json summary_json(const RunResult& r, const RunConfig& cfg) {
     rusage ru{};
     getrusage(RUSAGE_SELF, &ru);
     j["peak_memory_bytes"] = static_cast<double>(ru.ru_maxrss) * 1024.0;  // whole process, Linux reports KiB
+    const MemoryUse& m = r.memory;
+    j["heap_bytes"] = {{"particles", m.particles},           {"step_start", m.step_start},
+                       {"neighbor_lists", m.neighbor_lists}, {"pair_data", m.pair_data},
+                       {"pass_records", m.pass_records},     {"cell_grid", m.cell_grid},
+                       {"list_guard", m.list_guard},         {"total", m.total()}};
     j["impact_velocity"] = cfg.velocity;
     j["lattice"] = cfg.body.lattice;
     j["particle_mass"] = r.particle_mass;

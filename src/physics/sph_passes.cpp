@@ -146,10 +146,10 @@ void gradient_pass(Particles& P, const NeighborList& nl, const SphParams& sp, Pa
 
 void gradient_pass(Particles& P, const NeighborList& nl, const SphParams& sp, PassWorkspace& ws, Isa isa) {
     const std::size_t n = P.n_real, nt = P.size();
-    ws.grad.resize(nt);
-    ws.pair_f.resize(nl.index.size());
-    ws.pair_j.resize(nl.index.size());
-    ws.pair_n.resize(n);
+    size_scratch(ws.grad, nt);
+    size_scratch(ws.pair_f, nl.index.size());
+    size_scratch(ws.pair_j, nl.index.size());
+    size_scratch(ws.pair_n, n);
 #pragma omp parallel
     {
 #pragma omp for schedule(static)
@@ -171,8 +171,8 @@ void force_pass(Particles& P, const NeighborList& nl, const SphParams& sp, PassW
 void force_pass(Particles& P, const NeighborList& nl, const SphParams& sp, PassWorkspace& ws, Field& mu_max,
                 double penalty_step, Isa isa) {
     const std::size_t n = P.n_real, nt = P.size();
-    ws.force.resize(nt);
-    if (sp.art_stress > 0.0) ws.art.resize(nt);
+    size_scratch(ws.force, nt);
+    if (sp.art_stress > 0.0) size_scratch(ws.art, nt);
     mu_max.resize(n);
     if (sp.hourglass > 0.0 && P.hourglass_acc.x.size() != n) P.hourglass_acc.resize(n);  // zero at the start
 #pragma omp parallel

@@ -167,4 +167,9 @@ bool ListGuard::stale(const Particles& P, const std::vector<SymmetryPlane>& plan
     return 2.0 * reach_ - 2.0 * spread_max - box < support;
 }
 
+std::size_t ListGuard::heap_bytes() const {
+    return fragsph::heap_bytes(x0_, y0_, z0_, plane_mask_, cell_start_, members_, pair_start_, near_, mx_,
+                               my_, mz_, spread_);
+}
+
 }  // namespace fragsph

@@ -33,6 +33,8 @@ public:
     /// True once some pair may have come within `support` without being listed.
     bool stale(const Particles& P, const std::vector<SymmetryPlane>& planes, double support) const;
 
+    std::size_t heap_bytes() const;
+
 private:
     double reach_ = 0.0;
     std::vector<double> x0_, y0_, z0_;       // real positions at the build

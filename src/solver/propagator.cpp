@@ -236,4 +236,17 @@ Vec3 Propagator::angular_momentum() const {
     return l;
 }
 
+MemoryUse Propagator::memory_use() const {
+    MemoryUse m;
+    m.particles = P_.heap_bytes() + heap_bytes(mu_max_);
+    m.step_start = v0_.heap_bytes() + a0_.heap_bytes() + S0_.heap_bytes() + dS0_.heap_bytes() +
+                   heap_bytes(rho0_, e0_, drho0_, de0_, epsp0_, pw_, pw_eps_);
+    m.neighbor_lists = nl_.heap_bytes();
+    m.pair_data = heap_bytes(ws_.pair_f, ws_.pair_j, ws_.pair_n);
+    m.pass_records = heap_bytes(ws_.grad, ws_.force, ws_.art);
+    m.cell_grid = grid_.heap_bytes();
+    m.list_guard = guard_.heap_bytes();
+    return m;
+}
+
 }  // namespace fragsph

@@ -32,6 +32,20 @@ struct PropagatorConfig {
     double cfl = 0.3;  ///< Courant number [-]
 };
 
+/// Heap bytes the propagator has in use, by part (core/heap_bytes.hpp).
+struct MemoryUse {
+    std::size_t particles = 0;       ///< state, derived fields and rates of reals and ghosts
+    std::size_t step_start = 0;      ///< the corrector's copies of the step-start state and rates
+    std::size_t neighbor_lists = 0;  ///< list offsets and indices, and the build buffers of threads 1..
+    std::size_t pair_data = 0;       ///< pass 1 -> pass 2: kernel factors, compacted indices, counts
+    std::size_t pass_records = 0;    ///< the packed neighbour records of the two passes
+    std::size_t cell_grid = 0;
+    std::size_t list_guard = 0;
+    std::size_t total() const {
+        return particles + step_start + neighbor_lists + pair_data + pass_records + cell_grid + list_guard;
+    }
+};
+
 class Propagator {
 public:
     /// Takes the initial real particles (P.n_real == P.size()); evaluates the rates at t = 0.
@@ -49,6 +63,7 @@ public:
     const PropagatorConfig& config() const { return cfg_; }
     const Timers& timers() const { return timers_; }
     long list_rebuilds() const { return rebuilds_; }
+    MemoryUse memory_use() const;
 
     double kinetic_energy() const;   ///< [J] of the real particles
     double internal_energy() const;  ///< [J] of the real particles

@@ -118,6 +118,7 @@ RunResult run_impact(const RunConfig& cfg, Particles initial, RunObserver& obs) 
         res.final_positions[3 * i] = P.r.x[i], res.final_positions[3 * i + 1] = P.r.y[i],
                                 res.final_positions[3 * i + 2] = P.r.z[i];
     res.timers = prop.timers();
+    res.memory = prop.memory_use();
     res.wall_seconds = std::chrono::duration<double>(clock::now() - wall0).count();
     return res;
 }

@@ -33,6 +33,7 @@ struct RunResult {
     std::vector<double> final_positions;  ///< x, y, z of every particle at the end [m]
     double particle_mass = 0.0;           ///< [kg] (lattice bodies: all equal)
     Timers timers;
+    MemoryUse memory;  ///< heap bytes in use by the propagator at the end
 };
 
 /// Hooks for output; the defaults do nothing.

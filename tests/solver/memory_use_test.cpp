@@ -1,0 +1,56 @@
+/** @file
+ *  @brief The memory account of summary.json: every per-particle array counted once, by hand; the
+ *  propagator's parts against the sizes they must have after a step. */
+#include <gtest/gtest.h>
+
+#include <cstdint>
+#include <vector>
+
+#include "core/heap_bytes.hpp"
+#include "solver/initial_state.hpp"
+#include "solver/propagator.hpp"
+#include "support/deck_run.hpp"
+
+using namespace fragsph;
+
+TEST(MemoryUse, ParticlesCountEveryFieldOnce) {
+    // particles.hpp by hand: r 3, v 3, mass, rho, e, S 6, eps_p, p, cs, eps_rate, corr 9, L 9, T 9, acc 3,
+    // drho, de, dS 6 = 57 doubles, and the failed and released flags (1 byte each).
+    Particles P;
+    P.resize(100);
+    EXPECT_EQ(P.heap_bytes(), 100u * (57u * 8u + 2u));
+    // Ghost bookkeeping of 10 ghosts: source (4 B), flip and contact (1 B each), offset (3 doubles).
+    P.ghost_src.resize(10), P.ghost_flip.resize(10), P.ghost_contact.resize(10), P.ghost_offset.resize(10);
+    EXPECT_EQ(P.heap_bytes(), 100u * (57u * 8u + 2u) + 10u * (4u + 1u + 1u + 24u));
+}
+
+TEST(MemoryUse, NestedVectorsCountTheirInnerBuffers) {
+    std::vector<std::vector<std::uint32_t>> vv(2);
+    vv[0].resize(3), vv[1].resize(5);
+    EXPECT_EQ(heap_bytes(vv), 2 * sizeof(std::vector<std::uint32_t>) + 8 * sizeof(std::uint32_t));
+    const std::vector<double> a(7);
+    const std::vector<std::uint8_t> b(5);
+    EXPECT_EQ(heap_bytes(a, b), 7 * 8u + 5u);
+}
+
+TEST(MemoryUse, PropagatorPartsHaveTheSizesOfTheirArrays) {
+    const RunConfig cfg = test::config_from("", {"body.diameter=2 mm"});
+    Propagator prop(cfg.prop, make_initial_state(cfg));
+    prop.step();
+    const MemoryUse m = prop.memory_use();
+    const Particles& P = prop.particles();
+    const NeighborList& nl = prop.neighbors();
+    const std::size_t pairs = nl.index.size(), n = P.n_real, nt = P.size();
+    ASSERT_GT(P.n_ghost(), 0u);  // the default deck's planes give ghosts: they must be counted too
+    // Pass 1 -> 2 keeps, per listed pair, a kernel factor (8 B) and an index (4 B), and a count per real.
+    EXPECT_EQ(m.pair_data, 12 * pairs + 4 * n);
+    // The packed records: 64 B (pass 1) and 192 B (pass 2) for every real and ghost.
+    EXPECT_EQ(m.pass_records, (64 + 192) * nt);
+    // The lists: offsets and indices at least (threads 1.. add their build buffers).
+    EXPECT_GE(m.neighbor_lists, 4 * (n + 1 + pairs));
+    EXPECT_GE(m.particles, P.heap_bytes());
+    // The corrector's copies: v and a (6), rho, e, drho, de, eps_p (5), S and dS (12) of the reals at least.
+    EXPECT_GE(m.step_start, 23 * 8 * n);
+    EXPECT_EQ(m.total(), m.particles + m.step_start + m.neighbor_lists + m.pair_data + m.pass_records +
+                             m.cell_grid + m.list_guard);
+}
