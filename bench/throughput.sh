@@ -22,9 +22,10 @@ for D in 6.35 9.60; do
 import json, sys
 j = json.load(open(sys.argv[1])); t = int(sys.argv[2]); base = float(sys.argv[3])
 ps = j["particle_steps_per_second"]
+heap = j.get("heap_bytes", {})  # absent from builds before 1e49473 (printed as 0)
 print(f"{j['N']:<8} {t:<8} {ps:<14.3e} {1e9 * t / ps:<16.0f} {j['mean_neighbors']:<12.1f} "
-      f"{(j['peak_memory_bytes'] - base) / j['N']:<14.0f} {j['heap_bytes']['total'] / j['N']:<12.0f} "
-      f"{j['heap_bytes']['pair_data'] / j['N']:<10.0f}")
+      f"{(j['peak_memory_bytes'] - base) / j['N']:<14.0f} {heap.get('total', 0) / j['N']:<12.0f} "
+      f"{heap.get('pair_data', 0) / j['N']:<10.0f}")
 PY
   done
 done

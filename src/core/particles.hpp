@@ -6,11 +6,15 @@
 #include <cstdint>
 #include <vector>
 
-#include "core/aligned_allocator.hpp"
 #include "core/heap_bytes.hpp"
 #include "core/tensor.hpp"
 
 namespace fragsph {
+
+/// One per-particle array of reals. The default allocator is kept on purpose: with 64-byte aligned arrays
+/// the constitutive update, which streams ~40 of them, ran 40 % slower at N = 17269 on one thread
+/// (docs/performance.md, eighth session).
+using Field = std::vector<double>;
 
 /// Three components of a vector field, one contiguous array each.
 struct VecField {
