@@ -2,6 +2,7 @@
  *  @brief Heap bytes in use by containers, for the memory account of a run (summary.json). */
 #pragma once
 
+#include <array>
 #include <cstddef>
 #include <vector>
 
@@ -19,6 +20,14 @@ template <class T, class A, class B>
 std::size_t heap_bytes(const std::vector<std::vector<T, A>, B>& vv) {
     std::size_t n = vv.size() * sizeof(std::vector<T, A>);
     for (const auto& v : vv) n += heap_bytes(v);
+    return n;
+}
+
+/// The same for the fixed set of component arrays of a tensor field.
+template <class T, class A, std::size_t K>
+std::size_t heap_bytes(const std::array<std::vector<T, A>, K>& c) {
+    std::size_t n = 0;
+    for (const auto& v : c) n += heap_bytes(v);
     return n;
 }
 

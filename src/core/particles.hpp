@@ -37,11 +37,7 @@ struct SymField {
     void set(std::size_t i, const Sym6& s) {
         for (int k = 0; k < 6; ++k) c[k][i] = s[k];
     }
-    std::size_t heap_bytes() const {
-        std::size_t n = 0;
-        for (const auto& v : c) n += fragsph::heap_bytes(v);
-        return n;
-    }
+    std::size_t heap_bytes() const { return fragsph::heap_bytes(c); }
 };
 
 /// Nine components of a general 3x3 tensor field, row-major, one array each.
@@ -58,11 +54,7 @@ struct MatField {
     void set(std::size_t i, const Mat3& m) {
         for (int k = 0; k < 9; ++k) c[k][i] = m(k / 3, k % 3);
     }
-    std::size_t heap_bytes() const {
-        std::size_t n = 0;
-        for (const auto& v : c) n += fragsph::heap_bytes(v);
-        return n;
-    }
+    std::size_t heap_bytes() const { return fragsph::heap_bytes(c); }
 };
 
 /// The particle state. Indices [0, n_real) are the body; [n_real, size()) are mirror ghosts rebuilt

@@ -53,8 +53,8 @@ Set jittered_sphere(KernelKind kind, bool contact = false) {
     s.nl.build(s.P, g, reach);
     return s;
 }
-template <class T, class A>
-bool same_bits(const std::vector<T, A>& a, const std::vector<T, A>& b) {
+template <class T>
+bool same_bits(const std::vector<T>& a, const std::vector<T>& b) {
     return a.size() == b.size() && std::memcmp(a.data(), b.data(), a.size() * sizeof(T)) == 0;
 }
 }  // namespace
