@@ -29,6 +29,12 @@ add_compile_options(-fno-math-errno)
 add_compile_options(-ffp-contract=off)
 if(FRAGSPH_NATIVE)
   add_compile_options(-march=native)
+  # GCC 12's AVX-512 headers make their "undefined" vectors by self-initialisation (__Y = __Y), which
+  # -Wmaybe-uninitialized reports wherever Eigen inlines them: ~180 false positives in a native build on
+  # an AVX-512 machine (GCC bug 105593, fixed in GCC 13). The portable default build keeps the warning.
+  if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_CXX_COMPILER_VERSION VERSION_LESS 13)
+    add_compile_options(-Wno-maybe-uninitialized)
+  endif()
   add_compile_definitions(FRAGSPH_NATIVE_BUILD)
 endif()
 
