@@ -3,6 +3,7 @@
 #include "study/plan.hpp"
 
 #include <fmt/format.h>
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 #include <random>
@@ -66,17 +67,33 @@ std::vector<RunSpec> plan_runs(const StudyConfig& sc, const Series& s, std::size
     return out;
 }
 
-std::vector<double> refinement(const std::vector<double>& v, const std::vector<double>& mavr,
-                               double refine_to) {
+std::vector<double> refinement(const std::vector<SeriesPoint>& pts, const RefineLimits& lim) {
     std::vector<double> add;
-    if (refine_to <= 0.0 || v.size() < 2) return add;
-    const std::size_t k = argmax(mavr);
-    auto consider = [&](std::size_t a, std::size_t b) {
-        if (v[b] - v[a] > refine_to * (1.0 + 1e-9))
-            add.push_back(std::round(0.5 * (v[a] + v[b]) * 1e6) * 1e-6);
+    const std::size_t n = pts.size();
+    if (lim.refine_to <= 0.0 || n < 2) return add;
+    auto push = [&](double v) {
+        v = std::round(v * 1e6) * 1e-6;
+        if (std::find(add.begin(), add.end(), v) == add.end()) add.push_back(v);
     };
-    if (k > 0) consider(k - 1, k);
-    if (k + 1 < v.size()) consider(k, k + 1);
+    auto halve = [&](std::size_t a) {  // the interval [a, a + 1]
+        if (pts[a + 1].v - pts[a].v > lim.refine_to * (1.0 + 1e-9)) push(0.5 * (pts[a].v + pts[a + 1].v));
+    };
+    std::size_t k = 0;
+    for (std::size_t i = 1; i < n; ++i)
+        if (pts[i].mavr > pts[k].mavr) k = i;
+    if (k > 0) halve(k - 1);
+    if (k + 1 < n) halve(k);
+    if (pts[k].mavr > 0.0) {  // an all-zero series (no fragments yet) has no peak to chase
+        const double below = pts[0].v - (pts[1].v - pts[0].v);
+        if (k == 0 && below > 0.0 && below >= lim.v_min * (1.0 - 1e-9)) push(below);
+        if (k == n - 1 && pts[k].v + (pts[k].v - pts[k - 1].v) <= lim.v_max * (1.0 + 1e-9))
+            push(pts[k].v + (pts[k].v - pts[k - 1].v));
+    }
+    for (std::size_t i = 0; i + 1 < n; ++i)
+        if (pts[i].largest >= 0.5 && pts[i + 1].largest < 0.5) {
+            halve(i);
+            break;
+        }
     return add;
 }
 

@@ -43,10 +43,29 @@ double member_rotation(std::uint64_t seed, int member);
 /// All runs of one series at velocity v.
 std::vector<RunSpec> plan_runs(const StudyConfig& sc, const Series& s, std::size_t series_index, double v);
 
-/// Velocities to add to a series given its current sorted velocities and M_avr values: midpoints on both
-/// sides of the peak while the spacing there exceeds refine_to. Empty when refined enough.
-std::vector<double> refinement(const std::vector<double>& v, const std::vector<double>& mavr,
-                               double refine_to);
+/// One velocity of a series as the refinement sees it: ensemble means over its finished members.
+struct SeriesPoint {
+    double v = 0.0;        ///< impact velocity [m/s]
+    double mavr = 0.0;     ///< <M2/M1>/m_tot, largest fragment excluded
+    double largest = 1.0;  ///< mean mass fraction of the largest fragment
+};
+
+/// Where and how far the refinement may go.
+struct RefineLimits {
+    double refine_to = 0.0;  ///< stop halving an interval at this spacing [m/s]; 0: no refinement
+    double v_min = 0.0;      ///< no velocity below this [m/s] (the coarse range widened by two steps)
+    double v_max = 0.0;      ///< no velocity above this [m/s]
+};
+
+/// Velocities to add to a series given its points sorted by v; empty when refined enough.
+/// - The midpoints on both sides of the M_avr maximum while the spacing there exceeds refine_to.
+/// - A maximum at an end of the range is not bracketed: one step beyond it (the spacing of the end
+///   interval), within [v_min, v_max].
+/// - The midpoint of the first interval over which the mean largest fragment falls below half the mass,
+///   while wider than refine_to. The sharp maximum that marks V_c sits where the dominant fragment
+///   breaks up (paper §3.2), and it can be narrower than the coarse grid (30 m/s at N = 8385, against an
+///   80 m/s grid), so a grid that steps over it sees only the broad hump above V_c.
+std::vector<double> refinement(const std::vector<SeriesPoint>& pts, const RefineLimits& lim);
 
 /// 64-bit FNV-1a hash as 16 hex digits.
 std::string hash_hex(const std::string& text);

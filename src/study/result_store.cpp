@@ -53,10 +53,11 @@ std::optional<std::vector<MemberResult>> ResultStore::load(const std::string& ke
     return out;
 }
 
-std::optional<double> ResultStore::m2_over_m1(const std::string& key) const {
+std::optional<ResultStore::FinalCensus> ResultStore::final_census(const std::string& key) const {
     std::ifstream sj(run_dir(key) + "/summary.json");
     if (!sj) return std::nullopt;
-    return nlohmann::json::parse(sj).at("m2_over_m1").get<double>();
+    const auto j = nlohmann::json::parse(sj);
+    return FinalCensus{j.at("m2_over_m1").get<double>(), j.at("largest_fraction").get<double>()};
 }
 
 void ResultStore::record_failure(const std::string& key, int exit_code,

@@ -28,8 +28,12 @@ public:
     std::optional<std::vector<MemberResult>> load(const std::string& key, const std::vector<double>& links,
                                                   std::string* build = nullptr) const;
 
-    /// The run's own (M2/M1)/m_tot (its link, the study's first) from summary.json; nullopt if not finished.
-    std::optional<double> m2_over_m1(const std::string& key) const;
+    /// The run's own final census (its link, the study's first) from summary.json; nullopt if not finished.
+    struct FinalCensus {
+        double m2_over_m1 = 0.0;        ///< (M2/M1)/m_tot, largest fragment excluded
+        double largest_fraction = 1.0;  ///< the largest fragment's mass / m_tot
+    };
+    std::optional<FinalCensus> final_census(const std::string& key) const;
 
     /// Records a failure (exit code and the run's last stderr lines) in error.json.
     void record_failure(const std::string& key, int exit_code, const std::string& stderr_tail) const;

@@ -3,6 +3,7 @@
 #include "study/study_report.hpp"
 
 #include <fmt/format.h>
+#include <algorithm>
 #include <cmath>
 
 #include "analysis/scaling_fit.hpp"
@@ -67,11 +68,18 @@ nlohmann::json study_report(const StudyConfig& sc, const std::vector<SeriesData>
                 jl["mavr"].push_back(e.value), jl["mavr_err"].push_back(e.err);
                 jl["mavr_lo"].push_back(e.lo), jl["mavr_hi"].push_back(e.hi);
                 jl["members"].push_back(ens[k].size());
+                double largest = 0.0;  // mean mass fraction of the largest fragment, what refinement tracks
+                for (const auto& m : ens[k])
+                    if (!m.mass_fractions.empty())
+                        largest += *std::max_element(m.mass_fractions.begin(), m.mass_fractions.end());
+                jl["largest"].push_back(ens[k].empty() ? 0.0 : largest / static_cast<double>(ens[k].size()));
             }
             if (!ens.empty()) {
                 const Estimate vc = critical_velocity(sd.velocities, ens, bs);
                 const std::size_t ip = argmax(mavr), ih = hump_index(mavr, ip);
                 jl["vc"] = vc.value, jl["vc_err"] = vc.err, jl["vc_lo"] = vc.lo, jl["vc_hi"] = vc.hi;
+                // A maximum at an end of the sampled range is a bound on V_c, not a peak.
+                jl["vc_at_edge"] = mavr.size() > 1 && (ip == 0 || ip + 1 == mavr.size());
                 jl["navr_grid"] = grid;
                 jl["navr_at_vc"] = cumulative_distribution(ens[ip], grid);
                 if (ih < mavr.size()) {

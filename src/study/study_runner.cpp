@@ -38,6 +38,19 @@ double base_lattice(const StudyConfig& sc) {
     return d.number("body.lattice");
 }
 
+/// The refinement's bounds: the coarse velocities widened by two of their end spacings on each side.
+RefineLimits refine_limits(const StudyConfig& sc) {
+    RefineLimits lim;
+    lim.refine_to = sc.refine_to;
+    std::vector<double> v(sc.velocities);
+    std::sort(v.begin(), v.end());
+    if (v.empty()) return lim;
+    const std::size_t n = v.size();
+    lim.v_min = n > 1 ? v[0] - 2.0 * (v[1] - v[0]) : v[0];
+    lim.v_max = n > 1 ? v[n - 1] + 2.0 * (v[n - 1] - v[n - 2]) : v[0];
+    return lim;
+}
+
 }  // namespace
 
 void print_study_plan(const StudyConfig& sc) {
@@ -60,8 +73,9 @@ void print_study_plan(const StudyConfig& sc) {
                sc.out_dir);
     if (sc.refine_to > 0.0)
         fmt::print(
-            "then refinement rounds around each M_avr peak down to {:g} m/s (2 velocities per series "
-            "per round)\n",
+            "then refinement rounds down to {:g} m/s around each M_avr peak and where the largest fragment "
+            "falls below half the mass (up to 3 velocities per series per round; a peak at an end of the "
+            "range moves it by one step, at most two steps beyond)\n",
             sc.refine_to);
 }
 
@@ -71,6 +85,7 @@ int run_study(const StudyConfig& sc, const StudyOptions& opt) {
     const auto series = plan_series(sc, base_lattice(sc));
     std::vector<std::set<double>> vel(series.size());
     for (auto& v : vel) v.insert(sc.velocities.begin(), sc.velocities.end());
+    const RefineLimits limits = refine_limits(sc);
     const bool use_mpi = mpi_active();
     const auto t0 = std::chrono::steady_clock::now();
     std::size_t total_failed = 0;
@@ -114,16 +129,18 @@ int run_study(const StudyConfig& sc, const StudyOptions& opt) {
         // summary.json holds M2/M1 for the primary link, so nothing is re-clustered here.
         bool added = false;
         for (std::size_t s = 0; s < series.size() && sc.refine_to > 0.0; ++s) {
-            std::vector<double> v, mavr;
+            std::vector<SeriesPoint> pts;
             for (double vv : vel[s]) {
-                double sum = 0.0;
+                SeriesPoint p{vv, 0.0, 0.0};
                 int n = 0;
                 for (const RunSpec& r : plan_runs(sc, series[s], s, vv))
-                    if (auto m = store.m2_over_m1(r.key)) sum += *m, ++n;
+                    if (auto c = store.final_census(r.key))
+                        p.mavr += c->m2_over_m1, p.largest += c->largest_fraction, ++n;
                 if (n == 0) continue;
-                v.push_back(vv), mavr.push_back(sum / n);
+                p.mavr /= n, p.largest /= n;
+                pts.push_back(p);
             }
-            for (double nv : refinement(v, mavr, sc.refine_to))
+            for (double nv : refinement(pts, limits))
                 if (vel[s].insert(nv).second) added = true;
         }
         if (!added) break;
@@ -161,6 +178,14 @@ int run_study(const StudyConfig& sc, const StudyOptions& opt) {
             list += fmt::format("{}{} ({} runs)", list.empty() ? "" : ", ", b, n);
         fmt::print(stderr, "fragsph study: warning: the runs in {} come from {} builds: {}\n", sc.out_dir,
                    builds.size(), list);
+    }
+    for (const auto& js : rep["series"]) {
+        const auto& l0 = js["links"][0];
+        if (l0.value("vc_at_edge", false))
+            fmt::print(stderr,
+                       "fragsph study: warning: series {}: the M_avr maximum is at an end of the velocities "
+                       "({:g} km/s), so V_c is not bracketed; widen the range\n",
+                       js["label"].get<std::string>(), l0["vc"].get<double>() * 1e-3);
     }
     write_atomic(sc.out_dir + "/study.json", rep.dump(1) + "\n");
     write_atomic(sc.out_dir + "/table2.csv", table2_csv(rep));

@@ -53,11 +53,52 @@ TEST(StudyPlan, TargetParticleCountPicksTheDiameter) {
     EXPECT_LT(s[0].N, 17269u * 1.01);
 }
 
+namespace {
+// Points with the largest fragment dominant everywhere (no break-up inside the range).
+std::vector<SeriesPoint> points(const std::vector<double>& v, const std::vector<double>& mavr,
+                                const std::vector<double>& largest = {}) {
+    std::vector<SeriesPoint> p;
+    for (std::size_t i = 0; i < v.size(); ++i)
+        p.push_back({v[i], mavr[i], largest.empty() ? 0.9 : largest[i]});
+    return p;
+}
+const RefineLimits lim5{5.0, 300.0, 1000.0};
+}  // namespace
+
 TEST(StudyPlan, RefinementHalvesTheSpacingAroundThePeak) {
     const std::vector<double> v{500, 600, 700, 800};
-    const std::vector<double> m{0.01, 0.05, 0.03, 0.02};
-    EXPECT_EQ(refinement(v, m, 5.0), (std::vector<double>{550, 650}));
-    EXPECT_TRUE(refinement({590, 595, 600}, {0.1, 0.3, 0.2}, 5.0).empty());               // spacing already 5
-    EXPECT_EQ(refinement(v, {0.09, 0.05, 0.03, 0.02}, 5.0), (std::vector<double>{550}));  // peak at the edge
-    EXPECT_TRUE(refinement(v, m, 0.0).empty());
+    EXPECT_EQ(refinement(points(v, {0.01, 0.05, 0.03, 0.02}), lim5), (std::vector<double>{550, 650}));
+    EXPECT_TRUE(refinement(points({590, 595, 600}, {0.1, 0.3, 0.2}), lim5).empty());  // spacing already 5
+    EXPECT_TRUE(refinement(points(v, {0.01, 0.05, 0.03, 0.02}), RefineLimits{0.0, 300, 1000}).empty());
+}
+
+TEST(StudyPlan, RefinementStepsBeyondAMaximumAtAnEndOfTheRange) {
+    const std::vector<double> v{500, 600, 700, 800};
+    // At the lower end: inward and one step below; at the upper end: inward and one step above.
+    EXPECT_EQ(refinement(points(v, {0.09, 0.05, 0.03, 0.02}), lim5), (std::vector<double>{550, 400}));
+    EXPECT_EQ(refinement(points(v, {0.01, 0.02, 0.03, 0.05}), lim5), (std::vector<double>{750, 900}));
+    // Not past the limits (the coarse range widened by two steps), nor to zero velocity.
+    EXPECT_EQ(refinement(points(v, {0.01, 0.02, 0.03, 0.05}), RefineLimits{5.0, 300, 850}),
+              (std::vector<double>{750}));
+    EXPECT_EQ(refinement(points({50, 100}, {0.05, 0.01}), RefineLimits{5.0, -100, 1000}),
+              (std::vector<double>{75}));
+    // No fragments anywhere yet: no peak to chase outward.
+    EXPECT_EQ(refinement(points(v, {0, 0, 0, 0}), lim5), (std::vector<double>{550}));
+}
+
+TEST(StudyPlan, RefinementAlsoHalvesWhereTheLargestFragmentBreaksUp) {
+    // The coarse values of N = 17269's high-rate series (docs/studies.md): M_avr rises to the end of the
+    // range, while the mean largest fragment falls through one half between 0.80 and 0.88 km/s, where
+    // N = 8385's sharp peak lay (0.835 km/s).
+    const std::vector<double> v{560, 640, 720, 800, 880, 960};
+    const std::vector<double> m{0.0002, 0.0007, 0.0046, 0.0225, 0.0446, 0.0556};
+    const std::vector<double> largest{0.99, 0.98, 0.95, 0.72, 0.35, 0.16};
+    EXPECT_EQ(refinement(points(v, m, largest), RefineLimits{5.0, 400, 1120}),
+              (std::vector<double>{920, 1040, 840}));
+    // Once the break-up interval is down to refine_to, only the peak is refined.
+    EXPECT_EQ(refinement(points({800, 805, 840}, {0.02, 0.10, 0.05}, {0.6, 0.45, 0.3}), lim5),
+              (std::vector<double>{822.5}));
+    // The same interval from both criteria is added once.
+    EXPECT_EQ(refinement(points({800, 840, 880}, {0.02, 0.10, 0.05}, {0.6, 0.45, 0.3}), lim5),
+              (std::vector<double>{820, 860}));
 }
