@@ -91,7 +91,7 @@ TEST(StudyPlan, RefinementAlsoHalvesWhereTheLargestFragmentBreaksUp) {
     // range, while the mean largest fragment falls through one half between 0.80 and 0.88 km/s, where
     // N = 8385's sharp peak lay (0.835 km/s).
     const std::vector<double> v{560, 640, 720, 800, 880, 960};
-    const std::vector<double> m{0.0002, 0.0007, 0.0046, 0.0225, 0.0446, 0.0556};
+    const std::vector<double> m{0.0002, 0.0007, 0.0046, 0.0225, 0.0446, 0.0553};
     const std::vector<double> largest{0.99, 0.98, 0.95, 0.72, 0.35, 0.16};
     EXPECT_EQ(refinement(points(v, m, largest), RefineLimits{5.0, 400, 1120}),
               (std::vector<double>{920, 1040, 840}));
