@@ -92,6 +92,7 @@ std::vector<double> refinement(const std::vector<SeriesPoint>& pts, const Refine
     for (std::size_t i = 0; i + 1 < n; ++i)
         if (pts[i].largest >= 0.5 && pts[i + 1].largest < 0.5) {
             halve(i);
+            if (i + 2 < n) halve(i + 1);  // the peak can sit one step above the break-up (N = 4385, low rate)
             break;
         }
     return add;

@@ -61,10 +61,10 @@ struct RefineLimits {
 /// - The midpoints on both sides of the M_avr maximum while the spacing there exceeds refine_to.
 /// - A maximum at an end of the range is not bracketed: one step beyond it (the spacing of the end
 ///   interval), within [v_min, v_max].
-/// - The midpoint of the first interval over which the mean largest fragment falls below half the mass,
-///   while wider than refine_to. The sharp maximum that marks V_c sits where the dominant fragment
-///   breaks up (paper §3.2), and it can be narrower than the coarse grid (30 m/s at N = 8385, against an
-///   80 m/s grid), so a grid that steps over it sees only the broad hump above V_c.
+/// - The midpoints of the first interval over which the mean largest fragment falls below half the mass
+///   and of the interval above it, while wider than refine_to. The sharp maximum that marks V_c sits where
+///   the dominant fragment breaks up (paper §3.2), and it can be narrower than the coarse grid (30 m/s at N =
+///   8385, against an 80 m/s grid), so a grid that steps over it sees only the broad hump above V_c.
 std::vector<double> refinement(const std::vector<SeriesPoint>& pts, const RefineLimits& lim);
 
 /// 64-bit FNV-1a hash as 16 hex digits.

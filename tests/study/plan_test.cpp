@@ -98,6 +98,11 @@ TEST(StudyPlan, RefinementAlsoHalvesWhereTheLargestFragmentBreaksUp) {
     // Once the break-up interval is down to refine_to, only the peak is refined.
     EXPECT_EQ(refinement(points({800, 805, 840}, {0.02, 0.10, 0.05}, {0.6, 0.45, 0.3}), lim5),
               (std::vector<double>{822.5}));
+    // The interval above the break-up is halved too: the peak can sit one step above it.
+    EXPECT_EQ(refinement(points({900, 905, 910, 920, 1000}, {0.03, 0.04, 0.045, 0.04, 0.05},
+                                {0.6, 0.55, 0.48, 0.42, 0.3}),
+                         lim5),
+              (std::vector<double>{960, 915}));
     // The same interval from both criteria is added once.
     EXPECT_EQ(refinement(points({800, 840, 880}, {0.02, 0.10, 0.05}, {0.6, 0.45, 0.3}), lim5),
               (std::vector<double>{820, 860}));
