@@ -8,7 +8,6 @@
 #include <numbers>
 #include <random>
 
-#include "analysis/ensemble_stats.hpp"
 #include "core/body.hpp"
 
 namespace fragsph {
@@ -78,9 +77,9 @@ std::vector<double> refinement(const std::vector<SeriesPoint>& pts, const Refine
     auto halve = [&](std::size_t a) {  // the interval [a, a + 1]
         if (pts[a + 1].v - pts[a].v > lim.refine_to * (1.0 + 1e-9)) push(0.5 * (pts[a].v + pts[a + 1].v));
     };
-    std::size_t k = 0;
-    for (std::size_t i = 1; i < n; ++i)
-        if (pts[i].mavr > pts[k].mavr) k = i;
+    const auto peak = std::max_element(pts.begin(), pts.end(),
+                                       [](const auto& a, const auto& b) { return a.mavr < b.mavr; });
+    const auto k = static_cast<std::size_t>(peak - pts.begin());
     if (k > 0) halve(k - 1);
     if (k + 1 < n) halve(k);
     if (pts[k].mavr > 0.0) {  // an all-zero series (no fragments yet) has no peak to chase

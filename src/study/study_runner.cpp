@@ -74,7 +74,7 @@ void print_study_plan(const StudyConfig& sc) {
     if (sc.refine_to > 0.0)
         fmt::print(
             "then refinement rounds down to {:g} m/s around each M_avr peak and where the largest fragment "
-            "falls below half the mass (up to 3 velocities per series per round; a peak at an end of the "
+            "falls below half the mass (up to 4 velocities per series per round; a peak at an end of the "
             "range moves it by one step, at most two steps beyond)\n",
             sc.refine_to);
 }
