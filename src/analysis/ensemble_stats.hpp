@@ -13,6 +13,7 @@ namespace fragsph {
 struct MemberResult {
     double m2_over_m1 = 0.0;             ///< (M2/M1)/m_tot, largest fragment excluded
     std::vector<double> mass_fractions;  ///< m/m_tot of every fragment
+    double largest_fraction = 0.0;       ///< m_max/m_tot (filled by ResultStore::load)
 };
 
 /// A mean with its bootstrap spread.

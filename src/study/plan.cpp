@@ -83,10 +83,10 @@ std::vector<double> refinement(const std::vector<SeriesPoint>& pts, const Refine
     if (k > 0) halve(k - 1);
     if (k + 1 < n) halve(k);
     if (pts[k].mavr > 0.0) {  // an all-zero series (no fragments yet) has no peak to chase
-        const double below = pts[0].v - (pts[1].v - pts[0].v);
+        const double below = pts[0].v - (pts[1].v - pts[0].v),
+                     above = pts[n - 1].v + (pts[n - 1].v - pts[n - 2].v);
         if (k == 0 && below > 0.0 && below >= lim.v_min * (1.0 - 1e-9)) push(below);
-        if (k == n - 1 && pts[k].v + (pts[k].v - pts[k - 1].v) <= lim.v_max * (1.0 + 1e-9))
-            push(pts[k].v + (pts[k].v - pts[k - 1].v));
+        if (k == n - 1 && above <= lim.v_max * (1.0 + 1e-9)) push(above);
     }
     for (std::size_t i = 0; i + 1 < n; ++i)
         if (pts[i].largest >= 0.5 && pts[i + 1].largest < 0.5) {

@@ -46,7 +46,8 @@ std::optional<std::vector<MemberResult>> ResultStore::load(const std::string& ke
     for (double link : links) {
         const FragmentCatalog cat = find_fragments(P, link * a);
         MemberResult m;
-        m.m2_over_m1 = census_of(cat).m2_over_m1;
+        const auto census = census_of(cat);
+        m.m2_over_m1 = census.m2_over_m1, m.largest_fraction = census.largest_fraction;
         for (const auto& f : cat.fragments) m.mass_fractions.push_back(f.mass / cat.total_mass);
         out.push_back(std::move(m));
     }

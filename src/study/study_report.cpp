@@ -3,7 +3,6 @@
 #include "study/study_report.hpp"
 
 #include <fmt/format.h>
-#include <algorithm>
 #include <cmath>
 
 #include "analysis/scaling_fit.hpp"
@@ -69,9 +68,7 @@ nlohmann::json study_report(const StudyConfig& sc, const std::vector<SeriesData>
                 jl["mavr_lo"].push_back(e.lo), jl["mavr_hi"].push_back(e.hi);
                 jl["members"].push_back(ens[k].size());
                 double largest = 0.0;  // mean mass fraction of the largest fragment, what refinement tracks
-                for (const auto& m : ens[k])
-                    if (!m.mass_fractions.empty())
-                        largest += *std::max_element(m.mass_fractions.begin(), m.mass_fractions.end());
+                for (const auto& m : ens[k]) largest += m.largest_fraction;
                 jl["largest"].push_back(ens[k].empty() ? 0.0 : largest / static_cast<double>(ens[k].size()));
             }
             if (!ens.empty()) {
