@@ -5,6 +5,9 @@
 #include <filesystem>
 #include <fstream>
 #include <sstream>
+#include <string>
+
+#include <unistd.h>
 
 #include "io/atomic_file.hpp"
 #include "io/results_writer.hpp"
@@ -34,7 +37,9 @@ TEST(Output, VtuHasEveryField) {
 }
 
 TEST(Output, AtomicWriteLeavesNoTemporary) {
-    const auto dir = std::filesystem::temp_directory_path() / "fragsph_atomic_test";
+    // One directory per process: ctest runs the omp1 and omp2 variants of this test at once.
+    const auto dir =
+        std::filesystem::temp_directory_path() / ("fragsph_atomic_test_" + std::to_string(getpid()));
     std::filesystem::remove_all(dir);
     write_atomic((dir / "a.txt").string(), "one");
     write_atomic((dir / "a.txt").string(), "two");
