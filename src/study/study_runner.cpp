@@ -92,28 +92,35 @@ int run_study(const StudyConfig& sc, const StudyOptions& opt) {
     bool waiting_for_shards = false;
 
     for (int round = 0; round < 30; ++round) {
-        // Plan the round: every (series, velocity, member) not yet in the store.
-        std::vector<PendingRun> pending;
-        std::size_t index = 0;
+        // Plan the round: every (series, velocity, member) not yet in the store, member by member, so that
+        // a study stopped part-way has some members at every velocity of every series.
+        std::vector<RunSpec> planned;
         for (std::size_t s = 0; s < series.size(); ++s)
             for (double v : vel[s])
-                for (const RunSpec& r : plan_runs(sc, series[s], s, v)) {
-                    if (store.status(r.key) != RunStatus::Pending) continue;
-                    const bool mine =
-                        static_cast<int>(index++ % static_cast<std::size_t>(opt.shards)) == opt.shard;
-                    if (!opt.execute || !mine) {
-                        waiting_for_shards = waiting_for_shards || opt.execute;
-                        continue;
-                    }
-                    const std::string dir = store.run_dir(r.key);
-                    fs::create_directories(dir);
-                    write_atomic(dir + "/deck.toml", resolved_run_deck(sc, r, dir));
-                    pending.push_back({r.key});
-                }
+                for (const RunSpec& r : plan_runs(sc, series[s], s, v)) planned.push_back(r);
+        std::stable_sort(planned.begin(), planned.end(),
+                         [](const RunSpec& a, const RunSpec& b) { return a.member < b.member; });
+        std::vector<PendingRun> pending;
+        std::size_t index = 0;
+        for (const RunSpec& r : planned) {
+            if (store.status(r.key) != RunStatus::Pending) continue;
+            const bool mine = static_cast<int>(index++ % static_cast<std::size_t>(opt.shards)) == opt.shard;
+            if (!opt.execute || !mine) {
+                waiting_for_shards = waiting_for_shards || opt.execute;
+                continue;
+            }
+            const std::string dir = store.run_dir(r.key);
+            fs::create_directories(dir);
+            write_atomic(dir + "/deck.toml", resolved_run_deck(sc, r, dir));
+            pending.push_back({r.key});
+        }
         if (!pending.empty()) {
             if (opt.progress)
                 fmt::print(stderr, "fragsph study: round {}: {} runs\n", round + 1, pending.size());
             auto done = [&](std::size_t k, std::size_t n, const std::string& key, int code) {
+                // Record the run's fragment sizes at the study's links (fragments.json) at once, so
+                // that each finished run can be kept without its final_state.bin.
+                if (code == 0) store.load(key, sc.links);
                 if (!opt.progress) return;
                 const double el =
                     std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();

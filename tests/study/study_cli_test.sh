@@ -17,7 +17,10 @@ deck serial; deck jobs; deck mpi; deck killed; deck plan; deck older
 # --plan validates and prints the plan, runs nothing, writes nothing; on a finished store it counts it.
 "$bin" study "$d/plan/tiny.toml" --plan | grep -q "round 1: .* runs, 0 of them already in"
 [ ! -e "$d/plan/out" ]
-"$bin" study "$d/serial/tiny.toml" -q > /dev/null
+"$bin" study "$d/serial/tiny.toml" > /dev/null 2> "$d/serial.err"
+# Runs go member by member (a study stopped part-way has members at every velocity): the members of the
+# finished runs, in the order they finished, never decrease within a round.
+grep -o "round [0-9]*\|_m[0-9]*_" "$d/serial.err" | awk '/round/ {last = -1; next} {m = substr($0, 3) + 0; if (m < last) exit 1; last = m}'
 "$bin" study "$d/jobs/tiny.toml" --jobs 2 -q > /dev/null
 cmp "$d/serial/out/study.json" "$d/jobs/out/study.json"
 echo "serial == --jobs 2"
@@ -51,6 +54,16 @@ cp "$d/serial/out/study.json" "$d/study.before"
 "$bin" analyze "$d/serial/out" -q > /dev/null
 cmp "$d/study.before" "$d/serial/out/study.json"
 echo "analyze == study"
+# A store kept without final_state.bin (fragments.json records the study's links) reports the same; a link
+# it did not record is an error naming the run, not a silently shorter report.
+cp -r "$d/serial/out" "$d/kept"
+find "$d/kept" -name final_state.bin -delete
+"$bin" analyze "$d/kept" -q > /dev/null 2> /dev/null
+cmp "$d/study.before" "$d/kept/study.json"
+sed -i 's/^links = \[\(.*\)\]/links = [\1, 2.0]/' "$d/kept/study.toml"
+if "$bin" analyze "$d/kept" -q > /dev/null 2> "$d/kept.err"; then exit 1; fi
+grep -q "no final_state.bin, and fragments.json has no clustering at link 2 lattice periods" "$d/kept.err"
+echo "a store without final_state.bin == study; an unrecorded link: $(cat "$d/kept.err")"
 # A store started by an older build (its embedded default deck differs, here by a comment line) is
 # resumed from its own base.toml: nothing reruns. Start it on an explicit base, then drop the key.
 "$bin" deck > "$d/older/old_default.toml"
