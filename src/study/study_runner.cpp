@@ -117,16 +117,19 @@ int run_study(const StudyConfig& sc, const StudyOptions& opt) {
         if (!pending.empty()) {
             if (opt.progress)
                 fmt::print(stderr, "fragsph study: round {}: {} runs\n", round + 1, pending.size());
+            const auto round_start = std::chrono::steady_clock::now();
             auto done = [&](std::size_t k, std::size_t n, const std::string& key, int code) {
                 // Record the run's fragment sizes at the study's links (fragments.json) at once, so
                 // that each finished run can be kept without its final_state.bin.
                 if (code == 0) store.load(key, sc.links);
                 if (!opt.progress) return;
-                const double el =
-                    std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+                // The ETA is the round's: earlier rounds' runs are no guide to this one's pace.
+                const auto now = std::chrono::steady_clock::now();
+                const double el = std::chrono::duration<double>(now - t0).count();
+                const double el_round = std::chrono::duration<double>(now - round_start).count();
                 fmt::print(stderr, "  [{}/{}] {} {}  elapsed {:.0f} s  ETA {:.0f} s\n", k, n, key,
                            code == 0 ? "done" : fmt::format("FAILED (exit {})", code), el,
-                           el / static_cast<double>(k) * static_cast<double>(n - k));
+                           el_round / static_cast<double>(k) * static_cast<double>(n - k));
             };
             total_failed +=
                 use_mpi ? run_mpi(store, pending, done) : run_local(store, pending, opt.jobs, done);
