@@ -82,9 +82,22 @@ std::optional<std::vector<MemberResult>> ResultStore::load(const std::string& ke
     if (build) *build = s.contains("build") ? s["build"].get<std::string>() : std::string("unrecorded");
     const std::size_t n = s.at("N").get<std::size_t>();
     const double particle_mass = s.at("particle_mass").get<double>();
-    std::vector<std::pair<double, SizeCounts>> sizes;
-    std::ifstream fb(d + "/final_state.bin", std::ios::binary);
-    if (fb) {
+    // The recorded sizes serve every link they hold; only a link they lack needs the positions, after
+    // which it is recorded too (beside the others, so that none is lost for a store kept without them).
+    auto recorded = read_sizes(d + "/fragments.json");
+    const auto find_link = [&](double link) {
+        return std::find_if(recorded.begin(), recorded.end(), [&](const auto& r) { return r.first == link; });
+    };
+    std::vector<double> missing;
+    for (double link : links)
+        if (find_link(link) == recorded.end()) missing.push_back(link);
+    if (!missing.empty()) {
+        std::ifstream fb(d + "/final_state.bin", std::ios::binary);
+        if (!fb)
+            throw std::runtime_error(fmt::format(
+                "{}: no final_state.bin, and fragments.json has no clustering at link {} lattice periods "
+                "(it records the study's links when the run finishes); re-run it by removing the directory",
+                d, missing.front()));
         std::stringstream ss;
         ss << fb.rdbuf();
         const std::string bytes = ss.str();
@@ -96,30 +109,14 @@ std::optional<std::vector<MemberResult>> ResultStore::load(const std::string& ke
         for (std::size_t i = 0; i < n; ++i)
             P.r.x[i] = xyz[3 * i], P.r.y[i] = xyz[3 * i + 1], P.r.z[i] = xyz[3 * i + 2];
         const double a = s.at("lattice").get<double>();
-        for (double link : links) sizes.emplace_back(link, size_counts(find_fragments(P, link * a)));
-        if (read_sizes(d + "/fragments.json") != sizes) {
-            nlohmann::json j;
-            j["note"] =
-                "fragment sizes [particles] as [size, count], largest first, per link [lattice periods]";
-            for (const auto& [link, sc] : sizes) j["links"].push_back({{"link", link}, {"sizes", sc}});
-            write_atomic(d + "/fragments.json", j.dump() + "\n");
-        }
-    } else {
-        const auto recorded = read_sizes(d + "/fragments.json");
-        for (double link : links) {
-            auto it = std::find_if(recorded.begin(), recorded.end(),
-                                   [&](const auto& r) { return r.first == link; });
-            if (it == recorded.end())
-                throw std::runtime_error(fmt::format(
-                    "{}: no final_state.bin, and fragments.json has no clustering at link {} lattice periods "
-                    "(it records the study's links when the run is first reported); re-run it by removing "
-                    "the directory",
-                    d, link));
-            sizes.push_back(*it);
-        }
+        for (double link : missing) recorded.emplace_back(link, size_counts(find_fragments(P, link * a)));
+        nlohmann::json js;
+        js["note"] = "fragment sizes [particles] as [size, count], largest first, per link [lattice periods]";
+        for (const auto& [link, sc] : recorded) js["links"].push_back({{"link", link}, {"sizes", sc}});
+        write_atomic(d + "/fragments.json", js.dump() + "\n");
     }
     std::vector<MemberResult> out;
-    for (const auto& [link, sc] : sizes) out.push_back(member_from_sizes(sc, n, particle_mass));
+    for (double link : links) out.push_back(member_from_sizes(find_link(link)->second, n, particle_mass));
     return out;
 }
 
