@@ -79,9 +79,11 @@ def fig1a(rep, outdir, axis, link=0):
             m, c, lab = style(s["regime"])
             x = xvals(L["velocities"], axis)
             ax.fill_between(x, L["mavr_lo"], L["mavr_hi"], color=c, alpha=0.2, lw=0)
-            ax.plot(x, L["mavr"], marker=m, color=c, ms=4, label=lab)
+            resolved = L.get("vc_resolved", True)
+            ax.plot(x, L["mavr"], marker=m, color=c, ms=4, label=lab if resolved else lab + " ($V_c$ not resolved)")
             if "vc" in L:
-                ax.axvline(xvals([L["vc"]], axis)[0], color=c, ls=":", lw=1)
+                # An unresolved V_c (bootstrap interval reaching an end of the range) gets a faint line.
+                ax.axvline(xvals([L["vc"]], axis)[0], color=c, ls=":", lw=1, alpha=1.0 if resolved else 0.35)
             if L.get("hump"):
                 xh = xvals([L["hump"]], axis)[0]
                 ax.annotate("", xy=(xh, np.interp(xh, x, L["mavr"])), xytext=(xh, 1.25 * max(L["mavr"])),

@@ -67,6 +67,8 @@ nlohmann::json study_report(const StudyConfig& sc, const std::vector<SeriesData>
                 jl["mavr"].push_back(e.value), jl["mavr_err"].push_back(e.err);
                 jl["mavr_lo"].push_back(e.lo), jl["mavr_hi"].push_back(e.hi);
                 jl["members"].push_back(ens[k].size());
+                if (static_cast<int>(ens[k].size()) < sc.members)
+                    jl["short_of_members"].push_back(sd.velocities[k]);
                 double largest = 0.0;  // mean mass fraction of the largest fragment, what refinement tracks
                 for (const auto& m : ens[k]) largest += m.largest_fraction;
                 jl["largest"].push_back(ens[k].empty() ? 0.0 : largest / static_cast<double>(ens[k].size()));
@@ -76,7 +78,13 @@ nlohmann::json study_report(const StudyConfig& sc, const std::vector<SeriesData>
                 const std::size_t ip = argmax(mavr), ih = hump_index(mavr, ip);
                 jl["vc"] = vc.value, jl["vc_err"] = vc.err, jl["vc_lo"] = vc.lo, jl["vc_hi"] = vc.hi;
                 // A maximum at an end of the sampled range is a bound on V_c, not a peak.
-                jl["vc_at_edge"] = mavr.size() > 1 && (ip == 0 || ip + 1 == mavr.size());
+                const bool at_edge = mavr.size() > 1 && (ip == 0 || ip + 1 == mavr.size());
+                jl["vc_at_edge"] = at_edge;
+                // Resolved: the bootstrap's 95 % interval stays inside the sampled range. A flat M_avr, or
+                // one whose members scatter more than the peak stands out, sends the resampled argmax to
+                // the ends, and the value reported is then only the argmax of this ensemble.
+                jl["vc_resolved"] = mavr.size() > 2 && !at_edge && vc.lo > sd.velocities.front() &&
+                                    vc.hi < sd.velocities.back();
                 jl["navr_grid"] = grid;
                 jl["navr_at_vc"] = cumulative_distribution(ens[ip], grid);
                 if (ih < mavr.size()) {
@@ -105,6 +113,7 @@ nlohmann::json study_report(const StudyConfig& sc, const std::vector<SeriesData>
         if (l0.contains("vc")) {
             row["vc_" + name] = l0["vc"].get<double>() * 1e-3;
             row["vc_" + name + "_err"] = l0["vc_err"].get<double>() * 1e-3;
+            row["vc_" + name + "_resolved"] = l0["vc_resolved"];
         }
     }
     for (const auto& row : rows) {
@@ -154,16 +163,26 @@ std::string table2_md(const nlohmann::json& report) {
         d += fmt::format(" {:.2f} |", row["D_mm"].get<double>());
     }
     std::string out = head + "\n" + sep + "\n" + d + "\n";
+    bool unresolved = false;
     for (const auto& r : regimes) {
         out += fmt::format("| V_c {} (km/s) |", r);
         for (const auto& row : report["table2"]) {
             const std::string c = "vc_" + r;
-            out += row.contains(c)
-                       ? fmt::format(" {:.3f}±{:.3f} |", row[c].get<double>(), row[c + "_err"].get<double>())
-                       : std::string(" – |");
+            if (!row.contains(c)) {
+                out += " – |";
+                continue;
+            }
+            const bool ok = row.value(c + "_resolved", true);
+            unresolved = unresolved || !ok;
+            out += fmt::format(" {:.3f}±{:.3f}{} |", row[c].get<double>(), row[c + "_err"].get<double>(),
+                               ok ? "" : "*");
         }
         out += "\n";
     }
+    if (unresolved)
+        out +=
+            "\n\\* not resolved: the bootstrap's 95 % interval of V_c reaches an end of the sampled "
+            "velocities, so the value is only the argmax of this ensemble\n";
     return out;
 }
 

@@ -196,6 +196,22 @@ int run_study(const StudyConfig& sc, const StudyOptions& opt) {
                        "fragsph study: warning: series {}: the M_avr maximum is at an end of the velocities "
                        "({:g} km/s), so V_c is not bracketed; widen the range\n",
                        js["label"].get<std::string>(), l0["vc"].get<double>() * 1e-3);
+        else if (l0.contains("vc_resolved") && !l0["vc_resolved"].get<bool>())
+            fmt::print(stderr,
+                       "fragsph study: warning: series {}: V_c = {:g} km/s is not resolved: its bootstrap "
+                       "interval [{:g}, {:g}] km/s reaches an end of the velocities; add members\n",
+                       js["label"].get<std::string>(), l0["vc"].get<double>() * 1e-3,
+                       l0["vc_lo"].get<double>() * 1e-3, l0["vc_hi"].get<double>() * 1e-3);
+        if (l0.contains("short_of_members")) {
+            std::string list;
+            for (std::size_t k = 0; k < l0["velocities"].size(); ++k)
+                if (l0["members"][k].get<int>() < sc.members)
+                    list += fmt::format(" {:g} ({})", l0["velocities"][k].get<double>() * 1e-3,
+                                        l0["members"][k].get<int>());
+            fmt::print(stderr,
+                       "fragsph study: warning: series {}: velocities with fewer than {} members [km/s]:{}\n",
+                       js["label"].get<std::string>(), sc.members, list);
+        }
     }
     write_atomic(sc.out_dir + "/study.json", rep.dump(1) + "\n");
     write_atomic(sc.out_dir + "/table2.csv", table2_csv(rep));
