@@ -51,6 +51,57 @@ RefineLimits refine_limits(const StudyConfig& sc) {
     return lim;
 }
 
+/// Finished runs in the store that the plan no longer visits (another refinement, more members before,
+/// another deck): they stay in the store, and are listed so that a reader knows the report is not all of it.
+std::vector<std::string> off_plan_runs(const ResultStore& store, const std::set<std::string>& planned) {
+    namespace fs = std::filesystem;
+    std::vector<std::string> off_plan;
+    const std::string runs = store.out_dir() + "/runs";
+    if (fs::is_directory(runs))
+        for (const auto& e : fs::directory_iterator(runs)) {
+            const std::string key = e.path().filename().string();
+            if (!planned.count(key) && store.status(key) == RunStatus::Done) off_plan.push_back(key);
+        }
+    std::sort(off_plan.begin(), off_plan.end());
+    return off_plan;
+}
+
+/// One line on stderr for each thing in the report a reader must not miss: mixed builds, a V_c that is not
+/// bracketed or not resolved, velocities short of the ensemble size (primary link).
+void warn_about(const StudyConfig& sc, const nlohmann::json& rep, const std::map<std::string, int>& builds) {
+    if (builds.size() > 1) {
+        std::string list;
+        for (const auto& [b, n] : builds)
+            list += fmt::format("{}{} ({} runs)", list.empty() ? "" : ", ", b, n);
+        fmt::print(stderr, "fragsph study: warning: the runs in {} come from {} builds: {}\n", sc.out_dir,
+                   builds.size(), list);
+    }
+    for (const auto& js : rep["series"]) {
+        const auto& l0 = js["links"][0];
+        if (l0.value("vc_at_edge", false))
+            fmt::print(stderr,
+                       "fragsph study: warning: series {}: the M_avr maximum is at an end of the velocities "
+                       "({:g} km/s), so V_c is not bracketed; widen the range\n",
+                       js["label"].get<std::string>(), l0["vc"].get<double>() * 1e-3);
+        else if (l0.contains("vc_resolved") && !l0["vc_resolved"].get<bool>())
+            fmt::print(stderr,
+                       "fragsph study: warning: series {}: V_c = {:g} km/s is not resolved: its bootstrap "
+                       "interval [{:g}, {:g}] km/s reaches an end of the velocities; add members\n",
+                       js["label"].get<std::string>(), l0["vc"].get<double>() * 1e-3,
+                       l0["vc_lo"].get<double>() * 1e-3, l0["vc_hi"].get<double>() * 1e-3);
+        if (l0.contains("short_of_members")) {
+            std::string list;
+            for (std::size_t k = 0; k < l0["velocities"].size(); ++k)
+                if (l0["members"][k].get<int>() < sc.members)
+                    list += fmt::format(" {:g} ({})", l0["velocities"][k].get<double>() * 1e-3,
+                                        l0["members"][k].get<int>());
+            fmt::print(stderr,
+                       "fragsph study: warning: series {}: velocities with fewer than {} members [km/s]:{}\n",
+                       js["label"].get<std::string>(), sc.members, list);
+        }
+    }
+}
+
 }  // namespace
 
 void print_study_plan(const StudyConfig& sc) {
@@ -160,12 +211,14 @@ int run_study(const StudyConfig& sc, const StudyOptions& opt) {
     std::vector<SeriesData> data;
     std::vector<std::string> failed;
     std::map<std::string, int> builds;  // runs per build that produced them
+    std::set<std::string> planned;      // every run key of the plan, to find the stored runs outside it
     for (std::size_t s = 0; s < series.size(); ++s) {
         SeriesData sd;
         sd.series = series[s];
         for (double v : vel[s]) {
             std::vector<std::vector<MemberResult>> members;
             for (const RunSpec& r : plan_runs(sc, series[s], s, v)) {
+                planned.insert(r.key);
                 if (store.status(r.key) == RunStatus::Failed) failed.push_back(r.key);
                 std::string build;
                 if (auto m = store.load(r.key, sc.links, &build)) {
@@ -182,37 +235,14 @@ int run_study(const StudyConfig& sc, const StudyOptions& opt) {
     std::sort(failed.begin(), failed.end());
     nlohmann::json rep = study_report(sc, data, failed);
     rep["builds"] = builds;
-    if (builds.size() > 1) {
-        std::string list;
-        for (const auto& [b, n] : builds)
-            list += fmt::format("{}{} ({} runs)", list.empty() ? "" : ", ", b, n);
-        fmt::print(stderr, "fragsph study: warning: the runs in {} come from {} builds: {}\n", sc.out_dir,
-                   builds.size(), list);
-    }
-    for (const auto& js : rep["series"]) {
-        const auto& l0 = js["links"][0];
-        if (l0.value("vc_at_edge", false))
-            fmt::print(stderr,
-                       "fragsph study: warning: series {}: the M_avr maximum is at an end of the velocities "
-                       "({:g} km/s), so V_c is not bracketed; widen the range\n",
-                       js["label"].get<std::string>(), l0["vc"].get<double>() * 1e-3);
-        else if (l0.contains("vc_resolved") && !l0["vc_resolved"].get<bool>())
-            fmt::print(stderr,
-                       "fragsph study: warning: series {}: V_c = {:g} km/s is not resolved: its bootstrap "
-                       "interval [{:g}, {:g}] km/s reaches an end of the velocities; add members\n",
-                       js["label"].get<std::string>(), l0["vc"].get<double>() * 1e-3,
-                       l0["vc_lo"].get<double>() * 1e-3, l0["vc_hi"].get<double>() * 1e-3);
-        if (l0.contains("short_of_members")) {
-            std::string list;
-            for (std::size_t k = 0; k < l0["velocities"].size(); ++k)
-                if (l0["members"][k].get<int>() < sc.members)
-                    list += fmt::format(" {:g} ({})", l0["velocities"][k].get<double>() * 1e-3,
-                                        l0["members"][k].get<int>());
-            fmt::print(stderr,
-                       "fragsph study: warning: series {}: velocities with fewer than {} members [km/s]:{}\n",
-                       js["label"].get<std::string>(), sc.members, list);
-        }
-    }
+    rep["off_plan_runs"] = off_plan_runs(store, planned);
+    if (!rep["off_plan_runs"].empty())
+        fmt::print(
+            stderr,
+            "fragsph study: note: {} finished runs in {}/runs are not in this study's plan and are not "
+            "reported (study.json \"off_plan_runs\")\n",
+            rep["off_plan_runs"].size(), sc.out_dir);
+    warn_about(sc, rep, builds);
     write_atomic(sc.out_dir + "/study.json", rep.dump(1) + "\n");
     write_atomic(sc.out_dir + "/table2.csv", table2_csv(rep));
     write_atomic(sc.out_dir + "/table2.md", table2_md(rep));

@@ -87,3 +87,13 @@ grep -q "warning: the runs in .* come from 2 builds: 0.0.0+another (1 runs)" "$d
 python3 -c "import json,sys; b=json.load(open(sys.argv[1]))['builds']; assert len(b) == 2 and b['0.0.0+another'] == 1, b" \
   "$d/serial/out/study.json"
 echo "a store of two builds: warned, $(cat "$d/analyze.err")"
+# Finished runs that the plan does not visit are listed, not silently dropped: with one member, the 8 runs
+# of member 1 (2 sizes x 2 regimes x 2 velocities) are off the plan.
+cp -r "$d/serial/out" "$d/fewer"
+sed -i 's/^members = 2/members = 1/' "$d/fewer/study.toml"
+"$bin" analyze "$d/fewer" -q > /dev/null 2> "$d/fewer.err"
+grep -q "note: 8 finished runs in .* are not in this study's plan" "$d/fewer.err"
+python3 -c "import json,sys; o=json.load(open(sys.argv[1]))['off_plan_runs']; assert len(o) == 8 and all('_m01_' in k for k in o), o" \
+  "$d/fewer/study.json"
+python3 -c "import json,sys; assert json.load(open(sys.argv[1]))['off_plan_runs'] == []" "$d/serial/out/study.json"
+echo "off-plan runs listed: $(grep note "$d/fewer.err")"
