@@ -118,6 +118,14 @@ def fig1bc(rep, outdir, which):
     save(fig, outdir, name)
 
 
+def mark_unresolved(ax, rows, g, y):
+    """Labels the V_c of regime g that the study judged unresolved (vc_<g>_resolved false) at (N, y(row))."""
+    for r in rows:
+        if not r.get("vc_" + g + "_resolved", True):
+            ax.annotate("not resolved", (r["N"], y(r)), xytext=(6, 3), textcoords="offset points",
+                        fontsize=6, color="0.3")
+
+
 def fig3(rep, outdir):
     fit = rep.get("fit", {}).get("methods", {}).get("paper")
     if not fit or not fit.get("ok"):
@@ -138,6 +146,7 @@ def fig3(rep, outdir):
         y = vc**2 - vinf**2
         a = np.exp(np.mean(np.log(y) + lam * np.log(N)))
         ax.loglog(nn, a * nn**-lam, "-" if r == "high" else "--", color=c)
+        mark_unresolved(ax, rep["table2"], r, lambda row: row[col] ** 2 - vinf**2)
     ax.set_xlabel(r"number of particles $N_{tot}$")
     ax.set_ylabel(r"$V_c^2 - V_c^2(\infty)$ (km/s)$^2$")
     ax.set_title(rf"$V_c(\infty)$ = {vinf:.3f} km/s, $\nu$ = {fit['nu']:.3f} $\pm$ {fit['nu_err']:.3f}")
@@ -221,6 +230,7 @@ def fig3_merged(srcs, outdir, fragsph, compare, compare_label):
         ax.errorbar(N, [r["vc_" + g] for r in rows], yerr=[r.get("vc_" + g + "_err", 0.0) for r in rows],
                     fmt=m, color=c, mfc=c if g == "high" else "none", capsize=3, label="fragsph, " + lab)
         curve(fit, g, color=c, lw=1, ls="-" if g == "high" else "--")
+        mark_unresolved(ax, rows, g, lambda row: row["vc_" + g])
         if ref:
             ax.plot([r["N"] for r in ref], [r["vc_" + g] for r in ref], m, color="0.5",
                     mfc="0.5" if g == "high" else "none", label=f"{compare_label}, {g}")

@@ -130,7 +130,15 @@ nlohmann::json study_report(const StudyConfig& sc, const std::vector<SeriesData>
     rep["table2"] = rows;
     std::vector<std::string> names;
     for (const auto& n : sc.regime_names) names.push_back("vc_" + n);
-    if (complete && Ns.size() >= 3) rep["fit"] = fit_json(Ns, names, vc, err);
+    if (complete && Ns.size() >= 3) {
+        rep["fit"] = fit_json(Ns, names, vc, err);
+        // The fit takes every V_c at its bootstrap error; one that is only an argmax is named beside it.
+        for (const auto& row : rows)
+            for (const auto& n : names)
+                if (!row.value(n + "_resolved", true))
+                    rep["fit"]["unresolved"].push_back(
+                        fmt::format("N = {} {}", row["N"].get<std::size_t>(), n));
+    }
     rep["failed_runs"] = failed;
     return rep;
 }

@@ -69,6 +69,9 @@ std::vector<std::string> off_plan_runs(const ResultStore& store, const std::set<
 /// One line on stderr for each thing in the report a reader must not miss: mixed builds, a V_c that is not
 /// bracketed or not resolved, velocities short of the ensemble size (primary link).
 void warn_about(const StudyConfig& sc, const nlohmann::json& rep, const std::map<std::string, int>& builds) {
+    if (rep.contains("fit") && rep["fit"].contains("unresolved"))
+        fmt::print(stderr, "fragsph study: warning: the scaling fit includes unresolved V_c: {}\n",
+                   fmt::join(rep["fit"]["unresolved"].get<std::vector<std::string>>(), ", "));
     if (builds.size() > 1) {
         std::string list;
         for (const auto& [b, n] : builds)

@@ -86,3 +86,22 @@ TEST(StudyReport, VelocitiesShortOfTheEnsembleAreListed) {
     EXPECT_EQ(l["short_of_members"], nlohmann::json({820.0, 860.0}));
     EXPECT_EQ(l["members"], nlohmann::json({4, 3, 4, 2, 4}));
 }
+
+TEST(StudyReport, TheFitNamesTheUnresolvedValuesItUses) {
+    // Three sizes; the largest has the flat curve of the test above, so its V_c enters the fit unresolved.
+    const std::vector<double> flat{0.02, 0.12, 0.05, 0.08};
+    std::vector<SeriesData> data;
+    const std::size_t N[] = {1839, 4385, 8385};
+    for (std::size_t s = 0; s < 3; ++s) {
+        data.push_back(s < 2 ? series({{0.010, 0.011, 0.012, 0.009},
+                                       {0.100, 0.110, 0.090, 0.105},
+                                       {0.020, 0.022, 0.018, 0.021},
+                                       {0.030, 0.032, 0.028, 0.031},
+                                       {0.010, 0.012, 0.011, 0.010}})
+                             : series({flat, flat, {0.021, 0.12, 0.05, 0.08}, flat, flat}));
+        data.back().series.size_index = s, data.back().series.N = N[s];
+    }
+    const auto rep = study_report(config(), data, {});
+    ASSERT_TRUE(rep.contains("fit"));
+    EXPECT_EQ(rep["fit"]["unresolved"], nlohmann::json({"N = 8385 vc_high"}));
+}
