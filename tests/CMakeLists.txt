@@ -58,3 +58,6 @@ add_test(NAME cli.fit_table2
 add_test(NAME cli.fit_csv_input
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/app/fit_csv_test.sh $<TARGET_FILE:fragsph> ${PROJECT_SOURCE_DIR}/tests/study/table2.csv)
 set_tests_properties(cli.fit_table2 cli.fit_csv_input PROPERTIES LABELS cli)
+add_test(NAME cli.plot_figures
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/study/plot_test.sh $<TARGET_FILE:fragsph>)
+set_tests_properties(cli.plot_figures PROPERTIES LABELS cli TIMEOUT 600)
