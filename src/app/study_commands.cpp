@@ -77,6 +77,11 @@ int study_command(const StudyCliOptions& o) {
 
 int analyze_command(const StudyCliOptions& o) {
     return with_exit_codes([&] {
+        if (!std::filesystem::exists(o.deck + "/study.toml"))
+            throw DeckError(
+                fmt::format("{}: not a study's output directory (it has no study.toml; `fragsph "
+                            "study DECK` writes one into the deck's study.out)",
+                            o.deck));
         const std::string base = read_all(o.deck + "/base.toml");
         StudyConfig sc = read_study_deck(o.deck + "/study.toml", &base);
         sc.out_dir = o.deck;

@@ -42,6 +42,7 @@ printf '[study]\nout = "%s/so"\n[sizes]\ndiameters = ["1 mm"]\n[velocities]\nlis
 expect 2 "s1.toml:3: unknown key 'study.membrs'" -- "$bin" study "$d/s1.toml" -q
 expect 2 "s2.toml: \[set\] or base deck: --set impact.speed=1: unknown key" -- "$bin" study "$d/s2.toml" -q
 expect 2 "cannot read" -- "$bin" fit "$d/missing.csv"
+expect 2 "not a study's output directory (it has no study.toml" -- "$bin" analyze "$d"
 # The issue's spelling, unquoted: the shell splits the value into two words.
 "$bin" run --set impact.velocity=0.55 km/s --set run.max_steps=1 -q --out "$d/o" > /dev/null \
   && grep -q "^velocity = 550" "$d/o/resolved.toml" || { echo "FAIL: unquoted --set value with a unit"; fail=1; }
