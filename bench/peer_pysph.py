@@ -23,7 +23,11 @@ import tempfile
 import time
 
 import numpy as np
-from pysph.sph.equation import Equation
+
+try:
+    from pysph.sph.equation import Equation
+except ImportError:  # PySPH is only needed by this benchmark, so setup.sh does not install it
+    sys.exit("bench/peer_pysph.py: PySPH is not installed; apt-get install python3-pysph")
 
 A = 0.198e-3  # lattice period [m]
 D = 6.35e-3  # sphere diameter [m]
