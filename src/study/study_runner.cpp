@@ -66,9 +66,16 @@ std::vector<std::string> off_plan_runs(const ResultStore& store, const std::set<
     return off_plan;
 }
 
-/// One line on stderr for each thing in the report a reader must not miss: mixed builds, a V_c that is not
-/// bracketed or not resolved, velocities short of the ensemble size (primary link).
+/// One line on stderr for each thing in the report a reader must not miss: stored runs outside the plan, an
+/// unresolved V_c in the fit, mixed builds, a V_c that is not bracketed or not resolved, velocities short of
+/// the ensemble size (primary link).
 void warn_about(const StudyConfig& sc, const nlohmann::json& rep, const std::map<std::string, int>& builds) {
+    if (!rep["off_plan_runs"].empty())
+        fmt::print(
+            stderr,
+            "fragsph study: note: {} finished runs in {}/runs are not in this study's plan and are not "
+            "reported (study.json \"off_plan_runs\")\n",
+            rep["off_plan_runs"].size(), sc.out_dir);
     if (rep.contains("fit") && rep["fit"].contains("unresolved"))
         fmt::print(stderr, "fragsph study: warning: the scaling fit includes unresolved V_c: {}\n",
                    fmt::join(rep["fit"]["unresolved"].get<std::vector<std::string>>(), ", "));
@@ -239,12 +246,6 @@ int run_study(const StudyConfig& sc, const StudyOptions& opt) {
     nlohmann::json rep = study_report(sc, data, failed);
     rep["builds"] = builds;
     rep["off_plan_runs"] = off_plan_runs(store, planned);
-    if (!rep["off_plan_runs"].empty())
-        fmt::print(
-            stderr,
-            "fragsph study: note: {} finished runs in {}/runs are not in this study's plan and are not "
-            "reported (study.json \"off_plan_runs\")\n",
-            rep["off_plan_runs"].size(), sc.out_dir);
     warn_about(sc, rep, builds);
     write_atomic(sc.out_dir + "/study.json", rep.dump(1) + "\n");
     write_atomic(sc.out_dir + "/table2.csv", table2_csv(rep));
