@@ -17,9 +17,11 @@ deck serial; deck jobs; deck mpi; deck killed; deck plan; deck older
 # --plan validates and prints the plan, runs nothing, writes nothing; on a finished store it counts it.
 "$bin" study "$d/plan/tiny.toml" --plan | grep -q "round 1: .* runs, 0 of them already in"
 [ ! -e "$d/plan/out" ]
-"$bin" study "$d/serial/tiny.toml" > /dev/null 2> "$d/serial.err"
-# Runs go member by member (a study stopped part-way has members at every velocity): the members of the
-# finished runs, in the order they finished, never decrease within a round.
+# Serial means one run at a time: the study's default is cores / threads concurrent runs.
+"$bin" study "$d/serial/tiny.toml" --jobs 1 > /dev/null 2> "$d/serial.err"
+# Runs go member by member (a study stopped part-way has members at every velocity): one at a time, the
+# members of the finished runs, in the order they finished, never decrease within a round. (With two at
+# once a slow run of member 0 may finish after a quick one of member 1.)
 grep -o "round [0-9]*\|_m[0-9]*_" "$d/serial.err" | awk '/round/ {last = -1; next} {m = substr($0, 3) + 0; if (m < last) exit 1; last = m}'
 "$bin" study "$d/jobs/tiny.toml" --jobs 2 -q > /dev/null
 cmp "$d/serial/out/study.json" "$d/jobs/out/study.json"
