@@ -48,6 +48,7 @@ nlohmann::json summary_json(const RunResult& r, const RunConfig& cfg) {
     j["energy_initial"] = r.energy_initial;
     j["energy_final"] = r.energy_final;
     j["mean_neighbors"] = r.mean_neighbors;
+    j["plane_reflections"] = r.plane_reflections;
     rusage ru{};
     getrusage(RUSAGE_SELF, &ru);
     j["peak_memory_bytes"] = static_cast<double>(ru.ru_maxrss) * 1024.0;  // whole process, Linux reports KiB

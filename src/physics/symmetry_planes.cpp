@@ -98,7 +98,7 @@ void sync_ghosts(Particles& P, bool velocity_gradient) {
 
 void update_plane_contact(Particles& P, const std::vector<SymmetryPlane>& planes, double reach, double dp) {
     const std::size_t n = P.n_real;
-    constexpr int diagonal[3] = {0, 3, 5};  // S_xx, S_yy, S_zz in the Sym6 order (xx, xy, xz, yy, yz, zz)
+    constexpr int diagonal[3] = {0, 1, 2};  // S_xx, S_yy, S_zz in the Sym6 order (xx, yy, zz, xy, xz, yz)
     for (const SymmetryPlane& pl : planes) {
         if (!pl.contact) continue;
         const Field& x = P.r.axis(pl.axis);
@@ -106,7 +106,7 @@ void update_plane_contact(Particles& P, const std::vector<SymmetryPlane>& planes
         const Field& s_nn = P.S.c[diagonal[pl.axis]];
 #pragma omp parallel for schedule(static)
         for (std::size_t i = 0; i < n; ++i) {
-            const double d = x[i] - pl.position;  // signed distance, positive on the body's side
+            const double d = x[i] - pl.position;  // signed distance from the plane
             const double dist = std::abs(d);
             if (dist >= reach) continue;
             if (!P.released[i] && s_nn[i] - P.p[i] > 0.0)
@@ -115,6 +115,56 @@ void update_plane_contact(Particles& P, const std::vector<SymmetryPlane>& planes
                 P.released[i] = 0;
         }
     }
+}
+
+std::vector<int> body_sides(const Particles& P, const std::vector<SymmetryPlane>& planes) {
+    std::vector<int> sides;
+    for (const SymmetryPlane& pl : planes) {
+        const Field& x = P.r.axis(pl.axis);
+        double sum = 0.0;
+        for (std::size_t i = 0; i < P.n_real; ++i) sum += x[i] - pl.position;
+        sides.push_back(sum > 0.0 ? 1 : (sum < 0.0 ? -1 : 0));
+    }
+    return sides;
+}
+
+namespace {
+/// Reflects real i across the plane {r_a = position}.
+void reflect(Particles& P, std::size_t i, int a, double position) {
+    Field& x = a == 0 ? P.r.x : (a == 1 ? P.r.y : P.r.z);
+    x[i] = 2.0 * position - x[i];
+    auto negate = [&](VecField& f) {
+        if (f.x.size() > i) (a == 0 ? f.x : (a == 1 ? f.y : f.z))[i] *= -1.0;
+    };
+    negate(P.v), negate(P.acc), negate(P.hourglass_acc);
+    const unsigned flip = 1u << a;
+    constexpr int sym_row[6] = {0, 1, 2, 0, 0, 1}, sym_col[6] = {0, 1, 2, 1, 2, 2};  // the Sym6 order
+    for (int c = 0; c < 6; ++c) {
+        const double sign = mirror_sign(flip, sym_row[c], sym_col[c]);
+        P.S.c[c][i] *= sign;
+        P.dS.c[c][i] *= sign;
+    }
+    for (int c = 0; c < 9; ++c) {
+        const double sign = mirror_sign(flip, c / 3, c % 3);
+        P.corr.c[c][i] *= sign;
+        P.L.c[c][i] *= sign;
+        P.T.c[c][i] *= sign;
+    }
+}
+}  // namespace
+
+std::size_t reflect_crossed(Particles& P, const std::vector<SymmetryPlane>& planes,
+                            const std::vector<int>& sides) {
+    std::size_t count = 0;
+    for (std::size_t q = 0; q < planes.size(); ++q) {
+        if (sides[q] == 0) continue;
+        const Field& x = P.r.axis(planes[q].axis);
+        // Serial: crossings are rare (a few per fragmenting run), and the scan is one compare per real.
+        for (std::size_t i = 0; i < P.n_real; ++i)
+            if (sides[q] * (x[i] - planes[q].position) < 0.0)
+                reflect(P, i, planes[q].axis, planes[q].position), ++count;
+    }
+    return count;
 }
 
 }  // namespace fragsph

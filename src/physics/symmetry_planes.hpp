@@ -39,6 +39,17 @@ void update_ghosts(Particles& P);
 /// speed, pressure, failure flag), mirrored; with velocity_gradient also L (for the hourglass penalty).
 void sync_ghosts(Particles& P, bool velocity_gradient = false);
 
+/// The side of each plane the body lies on (+1 above, -1 below its position), from the centroid of the
+/// reals; 0 for a plane through the centroid (no side: such a plane reflects nothing).
+std::vector<int> body_sides(const Particles& P, const std::vector<SymmetryPlane>& planes);
+
+/// Moves every real that has crossed a plane (it stands for its twin across it) back to the body's side as
+/// that twin: r_a -> 2 position - r_a, the a components of v, acc and the hourglass acceleration negated, and
+/// S, dS, corr, L and T mirrored as P X P. Exact by the mirror symmetry the planes express; it keeps every
+/// particle within reach of its ghosts. Returns the number of reflections (the lists must then be rebuilt).
+std::size_t reflect_crossed(Particles& P, const std::vector<SymmetryPlane>& planes,
+                            const std::vector<int>& sides);
+
 /// Sign of a component in axis a of the reflection encoded by flip bits.
 inline double flip_sign(unsigned flip, int a) {
     return (flip >> a) & 1u ? -1.0 : 1.0;

@@ -36,6 +36,7 @@ Propagator::Propagator(PropagatorConfig cfg, Particles initial)
     : cfg_(std::move(cfg)), P_(std::move(initial)) {
     P_.n_real = P_.size();
     P_.resize(P_.n_real);
+    sides_ = body_sides(P_, cfg_.planes);
     evaluate();
     if (auto h = check_health(P_)) throw NonFiniteError(0, 0.0, *h);
 }
@@ -207,6 +208,10 @@ void Propagator::step() {
         for (std::size_t i = 0; i < n; ++i)
             P_.p[i] = particle_pressure(cfg_.material, P_.rho[i], P_.e[i], P_.failed[i] != 0);
         if (auto h = check_health(P_)) throw NonFiniteError(steps_, t_, *h);
+    }
+    if (const std::size_t k = reflect_crossed(P_, cfg_.planes, sides_); k > 0) {
+        reflections_ += static_cast<long>(k);
+        built_ = false;  // the reflected reals have new neighbours and ghosts
     }
     if (cfg_.sph.contact) update_plane_contact(P_, cfg_.planes, ghost_reach(), cfg_.sph.dp);
 }

@@ -5,7 +5,8 @@
  *               force pass -> time step
  *  step():      predict (x by velocity Verlet; v, rho, e, S by Euler, S returned to the yield surface) ->
  *               evaluate at the predicted state -> correct (trapezoidal v, rho, e, S; radial return with
- *               plastic strain update) -> fracture -> health check.
+ *               plastic strain update) -> fracture -> health check -> reals that crossed a symmetry plane
+ *               reflected back as their twins.
  *  One neighbour search and two passes per step. Positions follow velocity Verlet, so with forces of zero
  *  net torque the angular momentum is conserved to round-off. */
 #pragma once
@@ -63,6 +64,8 @@ public:
     const PropagatorConfig& config() const { return cfg_; }
     const Timers& timers() const { return timers_; }
     long list_rebuilds() const { return rebuilds_; }
+    /// Reals moved back across a symmetry plane so far (physics/symmetry_planes.hpp, reflect_crossed).
+    long plane_reflections() const { return reflections_; }
     MemoryUse memory_use() const;
 
     double kinetic_energy() const;   ///< [J] of the real particles
@@ -88,7 +91,8 @@ private:
     PassWorkspace ws_;
     ListGuard guard_;  // decides when the lists must be rebuilt
     bool built_ = false;
-    long rebuilds_ = 0;
+    long rebuilds_ = 0, reflections_ = 0;
+    std::vector<int> sides_;  // the body's side of each plane
     Timers timers_;
     double t_ = 0.0, dt_ = 0.0;
     long steps_ = 0;

@@ -111,6 +111,7 @@ RunResult run_impact(const RunConfig& cfg, Particles initial, RunObserver& obs) 
     res.failed_fraction = static_cast<double>(failed) / static_cast<double>(res.n_particles);
     res.energy_final = prop.kinetic_energy() + prop.internal_energy();
     res.mean_neighbors = prop.neighbors().mean_count();
+    res.plane_reflections = prop.plane_reflections();
     const Particles& P = prop.particles();
     res.particle_mass = P.mass.empty() ? 0.0 : P.mass[0];
     res.final_positions.resize(3 * P.n_real);
