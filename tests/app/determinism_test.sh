@@ -9,3 +9,13 @@ trap 'rm -rf "$d"' EXIT
 cmp "$d/t1/fragments.csv" "$d/t2/fragments.csv"
 cmp "$d/t1/census.csv" "$d/t2/census.csv"
 echo "fragments.csv identical ($(wc -l < "$d/t1/fragments.csv") lines)"
+# A shattering run whose sprayed reals cross the mirror plane and are reflected (design.md item 18): the
+# reflections, and the lists rebuilt after them, must not depend on the thread count either.
+spray=(--set impact.velocity="1.2 km/s" --set sph.av_alpha=0.06 --set sph.av_beta=1.5 --set run.t_end="10 us")
+"$bin" run "${spray[@]}" --threads 1 --out "$d/s1" -q > /dev/null
+"$bin" run "${spray[@]}" --threads 2 --out "$d/s2" -q > /dev/null
+cmp "$d/s1/fragments.csv" "$d/s2/fragments.csv"
+cmp "$d/s1/census.csv" "$d/s2/census.csv"
+n=$(grep -o '"plane_reflections": [0-9]*' "$d/s1/summary.json" | grep -o '[0-9]*$')
+[ "$n" -gt 0 ]
+echo "with $n plane reflections: fragments.csv identical ($(wc -l < "$d/s1/fragments.csv") lines)"
