@@ -9,6 +9,7 @@
 #include <random>
 
 #include "io/units.hpp"
+#include "solver/initial_state.hpp"
 
 namespace fragsph {
 
@@ -125,7 +126,25 @@ RunConfig build_run_config(Deck& d) {
             d.fail(key, e.what());
         }
     };
-    for (const auto& text : d.list("boundary.planes")) pc.planes.push_back(plane_of("boundary.planes", text));
+    const std::vector<std::string> plane_texts = d.list("boundary.planes");
+    for (const auto& text : plane_texts) pc.planes.push_back(plane_of("boundary.planes", text));
+    // A symmetry plane must bound the body: sites on both sides would be doubled by their ghosts (and the
+    // crossed side folded over by the reflection, docs/design.md item 18), and a site on it sits on its
+    // ghost.
+    if (!pc.planes.empty()) {
+        const std::vector<Vec3> sites = body_sites(b);
+        for (std::size_t q = 0; q < pc.planes.size(); ++q) {
+            const SymmetryPlane& pl = pc.planes[q];
+            double lo = INFINITY, hi = -INFINITY;
+            for (const Vec3& r : sites) lo = std::min(lo, r[pl.axis]), hi = std::max(hi, r[pl.axis]);
+            if (lo <= pl.position && hi >= pl.position)
+                d.fail("boundary.planes",
+                       fmt::format(
+                           "plane '{}' cuts the body, whose sites span {} = {:.6g} .. {:.6g} m; a symmetry "
+                           "plane must leave the whole body on one side",
+                           plane_texts[q], "xyz"[pl.axis], lo, hi));
+        }
+    }
     for (const auto& text : d.list("boundary.contact")) {
         const SymmetryPlane c = plane_of("boundary.contact", text);
         auto same = [&](const SymmetryPlane& pl) { return pl.axis == c.axis && pl.position == c.position; };

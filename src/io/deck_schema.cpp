@@ -70,7 +70,8 @@ const std::vector<KeySpec> kSchema = {
      "inner radius of a ring"},
     // [boundary]
     {"boundary", "planes", K::TextList, Dim::Length, "[\"x = 0\"]", -inf, inf, false, false, "",
-     "mirror symmetry planes \"<axis> = <position>\"; x = 0 is the impact plane"},
+     "mirror symmetry planes \"<axis> = <position>\", each with the whole body on one side; x = 0 is the "
+     "impact plane"},
     {"boundary", "contact", K::TextList, Dim::Length, "[]", -inf, inf, false, false, "",
      "planes of boundary.planes that push but never pull (frictionless contact of a body with its image, "
      "which opens under tension); the others weld the body to its image"},

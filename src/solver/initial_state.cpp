@@ -25,24 +25,23 @@ Particles make_particles(const std::vector<Vec3>& sites, double a, double rho0, 
     return P;
 }
 
-Particles make_initial_state(const RunConfig& cfg) {
-    const BodySpec& b = cfg.body;
-    std::vector<Vec3> sites;
+std::vector<Vec3> body_sites(const BodySpec& b) {
     switch (b.shape) {
         case Shape::Sphere:
-            sites = make_sphere(b.diameter, b.lattice, b.rotation, Vec3::Unit(b.rotation_axis));
-            break;
+            return make_sphere(b.diameter, b.lattice, b.rotation, Vec3::Unit(b.rotation_axis));
         case Shape::Slab:
-            sites = make_slab(b.length, b.width, b.height, b.lattice);
-            break;
+            return make_slab(b.length, b.width, b.height, b.lattice);
         case Shape::Cylinder:
-            sites = make_cylinder(b.radius, b.length, b.lattice);
-            break;
+            return make_cylinder(b.radius, b.length, b.lattice);
         case Shape::Ring:
-            sites = make_ring(b.inner_radius, b.radius, b.height, b.lattice);
-            break;
+            return make_ring(b.inner_radius, b.radius, b.height, b.lattice);
     }
-    return make_particles(sites, b.lattice, cfg.prop.material.rho0, Vec3(-cfg.velocity, 0.0, 0.0));
+    return {};
+}
+
+Particles make_initial_state(const RunConfig& cfg) {
+    const BodySpec& b = cfg.body;
+    return make_particles(body_sites(b), b.lattice, cfg.prop.material.rho0, Vec3(-cfg.velocity, 0.0, 0.0));
 }
 
 }  // namespace fragsph

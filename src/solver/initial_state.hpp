@@ -8,6 +8,9 @@
 
 namespace fragsph {
 
+/// The lattice sites of the body [m], as make_initial_state places them.
+std::vector<Vec3> body_sites(const BodySpec& b);
+
 /// Generates the body of cfg and fills mass (rho0 a^3 each), density, velocity (-V, 0, 0), e = 0, S = 0.
 Particles make_initial_state(const RunConfig& cfg);
 

@@ -31,6 +31,8 @@ expect 2 "body.diameter" -- "$bin" run "$d/lattice.toml" --out "$d/o"
 expect 2 "cannot read" -- "$bin" run "$d/missing.toml" --out "$d/o"
 expect 2 "impact.velocity" -- "$bin" run --set "impact.velocity=0.6 km" --out "$d/o"
 expect 2 "unknown key" -- "$bin" run --set "impact.speed=1" --out "$d/o"
+# A symmetry plane through the body (the sphere is centred on y = 0): named with the span of the sites.
+expect 2 "plane 'y = 0' cuts the body, whose sites span y = " -- "$bin" run --set 'boundary.planes=["x = 0", "y = 0"]' --out "$d/o"
 "$bin" --help > /dev/null || { echo "FAIL: --help"; fail=1; }
 "$bin" run --help > /dev/null || { echo "FAIL: run --help"; fail=1; }
 "$bin" --version | grep -q fragsph || { echo "FAIL: --version"; fail=1; }
