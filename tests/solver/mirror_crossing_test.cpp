@@ -92,3 +92,49 @@ TEST(MirrorCrossing, NoRealEndsBeyondThePlaneAtLowViscosity) {
     EXPECT_EQ(beyond, 0u);
     EXPECT_NEAR(r.energy_final / r.energy_initial, 1.0, 0.01);
 }
+
+// The mirror plane as a whole: the half model (one sphere, plane x = 0) against the full collision of the
+// sphere with its mirror image, no planes, in a spray at alpha 0.06 where reals cross the plane. Equal up to
+// round-off growing through the impact (the pair sums run in other orders; measured 6e-9 a at 4 us, and
+// 2e-2 a at 6 us once the spray is chaotic). A reflected real of the half model stands for the image
+// sphere's twin, so each is compared with the twin on the x > 0 side of the full model.
+TEST(MirrorCrossing, HalfModelFollowsTheFullCollision) {
+    const std::vector<std::string> set = {"body.diameter=1.6 mm", "impact.velocity=1.2 km/s",
+                                          "sph.av_alpha=0.06", "sph.av_beta=1.5"};
+    RunConfig half_cfg = test::config_from("", set), full_cfg = half_cfg;
+    full_cfg.prop.planes.clear();
+    Particles A = make_initial_state(half_cfg);
+    const std::size_t n = A.n_real;
+    std::vector<Vec3> sites;
+    for (std::size_t i = 0; i < n; ++i) sites.push_back(A.r.get(i));
+    for (std::size_t i = 0; i < n; ++i) sites.push_back(Vec3(-A.r.x[i], A.r.y[i], A.r.z[i]));
+    Particles AB = make_particles(sites, half_cfg.body.lattice, half_cfg.prop.material.rho0, Vec3::Zero());
+    for (std::size_t i = 0; i < n; ++i) AB.v.x[i] = A.v.x[i], AB.v.x[n + i] = -A.v.x[i];
+    Propagator half(half_cfg.prop, std::move(A)), full(full_cfg.prop, std::move(AB));
+    const double t_end = 4e-6, a = half_cfg.body.lattice, V = half_cfg.velocity;
+    while (half.time() < t_end) half.step();
+    while (full.time() < t_end) full.step();
+    // Compared at t_end: the last steps may differ at round-off, so each state is moved back linearly.
+    const Particles &H = half.particles(), &F = full.particles();
+    double dr = 0.0, dv = 0.0;
+    std::size_t failed_h = 0, failed_f = 0, crossed = 0;
+    for (std::size_t i = 0; i < n; ++i) {
+        const std::size_t j = F.r.x[i] > 0.0 ? i : n + i;  // the twin on the body's side
+        crossed += j != i;
+        const Vec3 rf = F.r.get(j) - (full.time() - t_end) * F.v.get(j);
+        const Vec3 rh = H.r.get(i) - (half.time() - t_end) * H.v.get(i);
+        dr = std::max(dr, (rf - rh).norm() / a);
+        dv = std::max(dv, (F.v.get(j) - H.v.get(i)).norm() / V);
+        failed_h += H.failed[i], failed_f += F.failed[j];
+    }
+    std::printf(
+        "[mirror] half vs full, 1.2 km/s, alpha 0.06, %zu reals, t = 4 us (%ld / %ld steps): max |dr| "
+        "%.1e a, max |dv| %.1e V, failed %zu / %zu; %ld reflections, %zu reals across x = 0 in the full "
+        "model\n",
+        n, half.steps(), full.steps(), dr, dv, failed_h, failed_f, half.plane_reflections(), crossed);
+    EXPECT_GT(half.plane_reflections(), 0);
+    EXPECT_GT(crossed, 0u);
+    EXPECT_LT(dr, 1e-6);
+    EXPECT_LT(dv, 1e-6);
+    EXPECT_EQ(failed_h, failed_f);
+}
