@@ -24,6 +24,7 @@ struct VecField {
     void set(std::size_t i, const Vec3& v) { x[i] = v.x(), y[i] = v.y(), z[i] = v.z(); }
     /// The component along axis a (0 = x, 1 = y, 2 = z).
     const Field& axis(int a) const { return a == 0 ? x : (a == 1 ? y : z); }
+    Field& axis(int a) { return a == 0 ? x : (a == 1 ? y : z); }
     std::size_t heap_bytes() const { return fragsph::heap_bytes(x, y, z); }
 };
 

@@ -131,10 +131,10 @@ std::vector<int> body_sides(const Particles& P, const std::vector<SymmetryPlane>
 namespace {
 /// Reflects real i across the plane {r_a = position}.
 void reflect(Particles& P, std::size_t i, int a, double position) {
-    Field& x = a == 0 ? P.r.x : (a == 1 ? P.r.y : P.r.z);
+    Field& x = P.r.axis(a);
     x[i] = 2.0 * position - x[i];
     auto negate = [&](VecField& f) {
-        if (f.x.size() > i) (a == 0 ? f.x : (a == 1 ? f.y : f.z))[i] *= -1.0;
+        if (f.x.size() > i) f.axis(a)[i] *= -1.0;  // the hourglass acceleration is empty when off
     };
     negate(P.v), negate(P.acc), negate(P.hourglass_acc);
     const unsigned flip = 1u << a;
@@ -159,7 +159,7 @@ std::size_t reflect_crossed(Particles& P, const std::vector<SymmetryPlane>& plan
     for (std::size_t q = 0; q < planes.size(); ++q) {
         if (sides[q] == 0) continue;
         const Field& x = P.r.axis(planes[q].axis);
-        // Serial: crossings are rare (a few per fragmenting run), and the scan is one compare per real.
+        // Serial: the scan is one compare per real, and a run has some tens of reflections in all.
         for (std::size_t i = 0; i < P.n_real; ++i)
             if (sides[q] * (x[i] - planes[q].position) < 0.0)
                 reflect(P, i, planes[q].axis, planes[q].position), ++count;

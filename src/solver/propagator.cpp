@@ -209,9 +209,12 @@ void Propagator::step() {
             P_.p[i] = particle_pressure(cfg_.material, P_.rho[i], P_.e[i], P_.failed[i] != 0);
         if (auto h = check_health(P_)) throw NonFiniteError(steps_, t_, *h);
     }
-    if (const std::size_t k = reflect_crossed(P_, cfg_.planes, sides_); k > 0) {
-        reflections_ += static_cast<long>(k);
-        built_ = false;  // the reflected reals have new neighbours and ghosts
+    {
+        auto s = timers_.scope(Phase::Ghosts);
+        if (const std::size_t k = reflect_crossed(P_, cfg_.planes, sides_); k > 0) {
+            reflections_ += static_cast<long>(k);
+            built_ = false;  // the reflected reals have new neighbours and ghosts
+        }
     }
     if (cfg_.sph.contact) update_plane_contact(P_, cfg_.planes, ghost_reach(), cfg_.sph.dp);
 }
