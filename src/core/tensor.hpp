@@ -12,6 +12,8 @@ using Mat3 = Eigen::Matrix3d;
 
 /// Symmetric 3x3 tensor stored as its six independent components (xx, yy, zz, xy, xz, yz).
 using Sym6 = std::array<double, 6>;
+/// Row and column of each Sym6 component.
+inline constexpr int kSym6Row[6] = {0, 1, 2, 0, 0, 1}, kSym6Col[6] = {0, 1, 2, 1, 2, 2};
 
 /// Expands a symmetric tensor to a full matrix.
 inline Mat3 to_mat(const Sym6& s) {

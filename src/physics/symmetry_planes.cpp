@@ -138,9 +138,8 @@ void reflect(Particles& P, std::size_t i, int a, double position) {
     };
     negate(P.v), negate(P.acc), negate(P.hourglass_acc);
     const unsigned flip = 1u << a;
-    constexpr int sym_row[6] = {0, 1, 2, 0, 0, 1}, sym_col[6] = {0, 1, 2, 1, 2, 2};  // the Sym6 order
     for (int c = 0; c < 6; ++c) {
-        const double sign = mirror_sign(flip, sym_row[c], sym_col[c]);
+        const double sign = mirror_sign(flip, kSym6Row[c], kSym6Col[c]);
         P.S.c[c][i] *= sign;
         P.dS.c[c][i] *= sign;
     }

@@ -53,7 +53,6 @@ TEST(MirrorCrossing, ACrossedRealHasTheRatesOfItsTwin) {
         for (int c = 0; c < 6; ++c) ds_scale = std::max(ds_scale, std::abs(Pa.dS.c[c][i]));
     }
     double d_acc = 0.0, d_drho = 0.0, d_de = 0.0, d_ds = 0.0;
-    constexpr int row[6] = {0, 1, 2, 0, 0, 1}, col[6] = {0, 1, 2, 1, 2, 2};
     for (std::size_t i = 0; i < Pa.n_real; ++i) {
         const double s = i == k ? -1.0 : 1.0;  // the twin's x components are negated
         const Vec3 acc_b(s * Pb.acc.x[i], Pb.acc.y[i], Pb.acc.z[i]);
@@ -61,7 +60,7 @@ TEST(MirrorCrossing, ACrossedRealHasTheRatesOfItsTwin) {
         d_drho = std::max(d_drho, std::abs(Pa.drho[i] - Pb.drho[i]) / drho_scale);
         d_de = std::max(d_de, std::abs(Pa.de[i] - Pb.de[i]) / std::max(std::abs(Pa.de[i]), 1.0));
         for (int c = 0; c < 6; ++c) {
-            const double sign = i == k ? mirror_sign(1u, row[c], col[c]) : 1.0;
+            const double sign = i == k ? mirror_sign(1u, kSym6Row[c], kSym6Col[c]) : 1.0;
             d_ds = std::max(d_ds, std::abs(Pa.dS.c[c][i] - sign * Pb.dS.c[c][i]) / ds_scale);
         }
     }
