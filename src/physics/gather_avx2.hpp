@@ -24,15 +24,18 @@ namespace fragsph::avx2 {
     c[2] = _mm256_permute2f128_pd(t0, t2, 0x31), c[3] = _mm256_permute2f128_pd(t1, t3, 0x31);
 }
 
-/// As avx512::gather_pairs, for the first (count / 4) * 4 listed neighbours.
-template <bool Contact>
+/// As avx512::gather_pairs, for the first (count / 4) * 4 listed neighbours. PairSupport (variable h
+/// without contact planes, where GradientNode::aux holds h): a pair is kept within its own support,
+/// r2 <= (h_i + h_j)^2 (1 + 1e-9), as the scalar loop keeps it, not within skip_r2.
+template <bool Contact, bool PairSupport = false>
 [[gnu::target("arch=x86-64-v3")]] inline std::uint32_t gather_pairs(
     const GradientNode* nodes, const GradientNode& me, const std::uint32_t* idx, std::uint32_t count,
     double skip_r2, const avx512::PairColumns& col, std::uint32_t* pj, std::uint32_t m) {
     const __m256d mx = _mm256_set1_pd(me.x), my = _mm256_set1_pd(me.y), mz = _mm256_set1_pd(me.z);
     const __m256d mvx = _mm256_set1_pd(me.vx), mvy = _mm256_set1_pd(me.vy), mvz = _mm256_set1_pd(me.vz);
     const __m256d skip = _mm256_set1_pd(skip_r2), two = _mm256_set1_pd(2.0), one = _mm256_set1_pd(1.0);
-    const __m256d mc2 = _mm256_set1_pd(me.contact - 2.0);
+    const __m256d mc2 = _mm256_set1_pd(me.aux - 2.0);
+    const __m256d mh = _mm256_set1_pd(me.aux), margin = _mm256_set1_pd(1.0 + 1e-9);
     for (std::uint32_t s = 0; s + 4 <= count; s += 4) {
         __m256d lo[4], hi[4], a[4], b[4];
         for (int q = 0; q < 4; ++q) {
@@ -40,12 +43,17 @@ template <bool Contact>
             lo[q] = _mm256_load_pd(&nb.x), hi[q] = _mm256_load_pd(&nb.vy);
         }
         transpose4(lo, a);  // x y z vx
-        transpose4(hi, b);  // vy vz vol contact
+        transpose4(hi, b);  // vy vz vol aux
         const __m256d dx = _mm256_sub_pd(mx, a[0]), dy = _mm256_sub_pd(my, a[1]),
                       dz = _mm256_sub_pd(mz, a[2]);
         const __m256d r2 =
             _mm256_add_pd(_mm256_add_pd(_mm256_mul_pd(dx, dx), _mm256_mul_pd(dy, dy)), _mm256_mul_pd(dz, dz));
-        const int keep = _mm256_movemask_pd(_mm256_cmp_pd(r2, skip, _CMP_NGT_UQ));  // !(r2 > skip)
+        __m256d lim = skip;
+        if constexpr (PairSupport) {
+            const __m256d hs = _mm256_add_pd(mh, b[3]);
+            lim = _mm256_mul_pd(_mm256_mul_pd(hs, hs), margin);
+        }
+        const int keep = _mm256_movemask_pd(_mm256_cmp_pd(r2, lim, _CMP_NGT_UQ));  // !(r2 > lim)
         const __m256i order = double_order(keep);
         put_kept(col.x + m, order, dx), put_kept(col.y + m, order, dy), put_kept(col.z + m, order, dz);
         put_kept(col.r2 + m, order, r2), put_kept(col.u + m, order, _mm256_sub_pd(a[3], mvx));

@@ -60,7 +60,7 @@ template <bool Contact>
     const __m512d mx = _mm512_set1_pd(me.x), my = _mm512_set1_pd(me.y), mz = _mm512_set1_pd(me.z);
     const __m512d mvx = _mm512_set1_pd(me.vx), mvy = _mm512_set1_pd(me.vy), mvz = _mm512_set1_pd(me.vz);
     const __m512d skip = _mm512_set1_pd(skip_r2), two = _mm512_set1_pd(2.0), one = _mm512_set1_pd(1.0);
-    const __m512d mc2 = _mm512_set1_pd(me.contact - 2.0);
+    const __m512d mc2 = _mm512_set1_pd(me.aux - 2.0);
     for (std::uint32_t s = 0; s + 8 <= count; s += 8) {
         __m512d n[8], c[8];
         for (int q = 0; q < 8; ++q) n[q] = _mm512_loadu_pd(&nodes[idx[s + q]].x);

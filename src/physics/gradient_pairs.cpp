@@ -34,6 +34,9 @@ template <bool Contact, KernelKind K, int Level, bool VarH>
     // Beyond this margin sqrt(r2)/h >= 2 whatever the rounding: the pair's factor is 0, so it is not
     // gathered.
     // With variable h the list holds pairs up to the largest support; beyond a pair's own the factor is 0.
+    // Without contact planes the records carry h (GradientNode::aux), and a pair is kept within its own
+    // support (PairSupport), so stage 2 evaluates no pair twice as far out as it needs (docs/performance.md).
+    constexpr bool PairSupport = VarH && !Contact;
     const double skip_r2 = VarH ? 4.0 * ws.h_max * ws.h_max * (1.0 + 1e-9) : support2 * (1.0 + 1e-9);
     const GradientNode me = nodes[i];
     const std::uint32_t s0 = nl.offset[i], s1 = nl.offset[i + 1];
@@ -45,13 +48,14 @@ template <bool Contact, KernelKind K, int Level, bool VarH>
     // Stage 1: differences of the pairs within the support, in list order (branch-free append).
     std::uint32_t m = 0, s = s0;
 #if FRAGSPH_ISA_LEVELS
-    if constexpr (Level == 4) {
+    if constexpr (Level == 4 && !PairSupport) {
         const avx512::PairColumns col{X, Y, Z, U, V, W, VOL, R2, CW};
         m = avx512::gather_pairs<Contact>(nodes, me, idx + s0, s1 - s0, skip_r2, col, pair_j + s0, 0);
         s = s0 + (s1 - s0) / 8 * 8;
-    } else if constexpr (Level == 3) {
+    } else if constexpr (Level >= 3) {  // PairSupport at level 4 too: the one wide form of its test
         const avx512::PairColumns col{X, Y, Z, U, V, W, VOL, R2, CW};
-        m = avx2::gather_pairs<Contact>(nodes, me, idx + s0, s1 - s0, skip_r2, col, pair_j + s0, 0);
+        m = avx2::gather_pairs<Contact, PairSupport>(nodes, me, idx + s0, s1 - s0, skip_r2, col, pair_j + s0,
+                                                     0);
         s = s0 + (s1 - s0) / 4 * 4;
     }
 #endif
@@ -63,9 +67,14 @@ template <bool Contact, KernelKind K, int Level, bool VarH>
         X[m] = dx, Y[m] = dy, Z[m] = dz, R2[m] = r2;
         U[m] = nb.vx - me.vx, V[m] = nb.vy - me.vy, W[m] = nb.vz - me.vz, VOL[m] = nb.vol;
         // With contact planes, a pair with a ghost across one counts only while both ends hold.
-        if constexpr (Contact) CW[m] = nb.contact >= 2.0 ? 1.0 : nb.contact * (me.contact - 2.0);
+        if constexpr (Contact) CW[m] = nb.aux >= 2.0 ? 1.0 : nb.aux * (me.aux - 2.0);
         pair_j[s0 + m] = j;
-        m += r2 > skip_r2 ? 0u : 1u;
+        double lim = skip_r2;
+        if constexpr (PairSupport) {
+            const double hs = me.aux + nb.aux;
+            lim = hs * hs * (1.0 + 1e-9);
+        }
+        m += r2 > lim ? 0u : 1u;
     }
     // Padding to whole lane groups: beyond the support (f = 0) with zero differences, so it adds zeros.
     const std::uint32_t m_pad = lanes::padded(m);

@@ -59,11 +59,12 @@ struct SphParams {
     bool operator==(const SphParams&) const = default;
 };
 
-/// What a neighbour contributes to pass 1: position [m], velocity [m/s], volume m/rho [m^3], and (with
-/// contact planes) its contact code: 2 + holds for a real, holds(source) for a ghost across a contact
-/// plane, 2 for any other ghost.
+/// What a neighbour contributes to pass 1: position [m], velocity [m/s], volume m/rho [m^3], and aux: with
+/// contact planes its contact code (2 + holds for a real, holds(source) for a ghost across a contact plane,
+/// 2 for any other ghost); else, with variable h, its smoothing length [m], so that stage 1 keeps only the
+/// pairs within their own support; else 0.
 struct alignas(64) GradientNode {
-    double x, y, z, vx, vy, vz, vol, contact;
+    double x, y, z, vx, vy, vz, vol, aux;
 };
 
 /// What a neighbour contributes to pass 2: position, velocity, volume, mass [kg], density, sound speed,

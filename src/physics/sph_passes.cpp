@@ -150,11 +150,12 @@ void gradient_pass(Particles& P, const NeighborList& nl, const SphParams& sp, Pa
     {
 #pragma omp for schedule(static)
         for (std::size_t j = 0; j < nt; ++j) {
-            const double code = sp.contact ? contact_code(P, j) : 0.0;  // read only with contact planes
+            // GradientNode::aux: read only with contact planes or variable h.
+            const double aux = sp.contact ? contact_code(P, j) : sp.variable_h ? P.h[j] : 0.0;
             // The density form weighs each pair by the mass (SphParams::density_form), the volume form by
             // V_j.
             const double weight = sp.density_form ? P.mass[j] : P.mass[j] / P.rho[j];
-            ws.grad[j] = {P.r.x[j], P.r.y[j], P.r.z[j], P.v.x[j], P.v.y[j], P.v.z[j], weight, code};
+            ws.grad[j] = {P.r.x[j], P.r.y[j], P.r.z[j], P.v.x[j], P.v.y[j], P.v.z[j], weight, aux};
         }
         const auto [i0, i1] = thread_block(n);  // one contiguous block per thread
         gradient_block(isa, P, nl, sp, ws, i0, i1);

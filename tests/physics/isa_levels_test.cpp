@@ -122,6 +122,59 @@ TEST(IsaLevels, GradientPassMatchesAPlainPairLoop) {
     EXPECT_GT(skin_pairs, 0u);  // the lists' skin was exercised
 }
 
+// Variable h (SphParams::variable_h, each pair at its mean h) at every level: the same bits, and stage 1
+// keeps exactly the listed pairs within their own support |r_ij| < h_i + h_j, not those within twice the
+// largest h the lists are built for (GradientNode::aux), with B summed from grad W at h_ij.
+TEST(IsaLevels, VariableHGradientPassKeepsEachPairWithinItsOwnSupport) {
+    Set s = jittered_sphere(KernelKind::CubicSpline);
+    const double h0 = s.sp.kernel.h;
+    std::mt19937_64 rng(7);
+    std::uniform_real_distribution<double> u(1.0, 1.4);
+    s.P.h.resize(s.P.size());
+    for (double& h : s.P.h) h = h0 * u(rng);
+    s.sp.variable_h = true, s.sp.h_min = 0.2, s.sp.h_max = 2.0;
+    const double reach = 1.1 * 2.0 * *std::max_element(s.P.h.begin(), s.P.h.end());
+    CellGrid g;
+    g.build(s.P.r.x, s.P.r.y, s.P.r.z, reach);
+    s.nl.build(s.P, g, reach);
+    PassWorkspace ref_ws;
+    gradient_pass(s.P, s.nl, s.sp, ref_ws, Isa::Baseline);
+    const Particles ref = s.P;
+    for (Isa isa : supported_isas()) {
+        PassWorkspace ws;
+        gradient_pass(s.P, s.nl, s.sp, ws, isa);
+        for (int c = 0; c < 9; ++c)
+            EXPECT_TRUE(same_bits(s.P.L.c[c], ref.L.c[c])) << isa_name(isa) << " L " << c;
+        ASSERT_TRUE(same_bits(ws.pair_n, ref_ws.pair_n)) << isa_name(isa);
+    }
+    const Kernel& k = s.sp.kernel;
+    std::size_t beyond_own = 0;  // listed pairs within 2 h_max but beyond their own support
+    const double h_top = *std::max_element(s.P.h.begin(), s.P.h.end());
+    for (std::size_t i = 0; i < s.P.n_real; ++i) {
+        Mat3 B = Mat3::Zero();
+        std::vector<std::uint32_t> inside;
+        for (std::uint32_t t = s.nl.offset[i]; t < s.nl.offset[i + 1]; ++t) {
+            const std::uint32_t j = s.nl.index[t];
+            const Vec3 d = s.P.r.get(i) - s.P.r.get(j);
+            const double f = k.grad_factor_at(d.squaredNorm(), 0.5 * (s.P.h[i] + s.P.h[j]));
+            if (f == 0.0) {
+                beyond_own += d.norm() < 2.0 * h_top ? 1 : 0;
+                continue;
+            }
+            inside.push_back(j);
+            B -= (s.P.mass[j] / s.P.rho[j] * f) * d * d.transpose();
+        }
+        ASSERT_EQ(ref_ws.pair_n[i], inside.size()) << "particle " << i;
+        for (std::size_t t = 0; t < inside.size(); ++t)
+            ASSERT_EQ(ref_ws.pair_j[s.nl.offset[i] + t], inside[t]);
+        const Mat3 C = ref.corr.get(i);
+        if (C != Mat3::Identity()) {
+            EXPECT_LT((C.transpose() * B - Mat3::Identity()).norm(), 1e-12) << i;
+        }
+    }
+    EXPECT_GT(beyond_own, 0u);  // pairs that only the per-pair test leaves out occurred
+}
+
 // Pass 2 (no artificial stress, no penalty) at every level: the same bits in acc, de and mu_max; and the
 // values of a plain pair loop over the compacted pairs (momentum with T = sigma C, Monaghan viscosity).
 TEST(IsaLevels, ForcePassGivesTheSameBitsAtEveryLevelAndThePairLoopValues) {
