@@ -103,6 +103,25 @@ FRAGSPH_BENCH_LEVELS(NeighborSearch, neighbor_search);
 FRAGSPH_BENCH_LEVELS(GradientPass, gradient);
 FRAGSPH_BENCH_LEVELS(ForcePass, force);
 
+/// Diagnostic: the force pass with each particle's pairs pointed at the 32 records after its own (all in
+/// L1), the arithmetic unchanged (the pair loop has no data-dependent branch). Its time against
+/// BM_ForcePass is what loading the neighbours' records costs (docs/performance.md).
+static void BM_ForcePassCachedRecords(benchmark::State& st) {
+    State& s = state();
+    Particles P = s.prop.particles();
+    PassWorkspace ws;
+    const NeighborList& nl = s.prop.neighbors();
+    gradient_pass(P, nl, s.cfg.prop.sph, ws);
+    const std::size_t n = P.n_real;
+    for (std::size_t i = 0; i < n; ++i)
+        for (std::uint32_t t = 0; t < ws.pair_n[i]; ++t)
+            ws.pair_j[nl.offset[i] + t] = static_cast<std::uint32_t>((i + 1 + t % 32) % n);
+    Field mu;
+    for (auto _ : st) force_pass(P, nl, s.cfg.prop.sph, ws, mu, 0.0, best_isa());
+    per_particle(st, n);
+}
+BENCHMARK(BM_ForcePassCachedRecords)->Unit(benchmark::kMillisecond);
+
 static void BM_ConstitutiveAndFracture(benchmark::State& st) {
     State& s = state();
     Particles P = s.prop.particles();
