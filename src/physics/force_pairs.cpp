@@ -1,16 +1,17 @@
 /** @file
- *  @brief Pass 2 in two stages per particle, as pass 1 (gradient_pairs.cpp). A scalar loop reads the
- *  neighbours' records, sums the stress force in list order and writes what the viscosity needs to a
- *  contiguous scratch; then one loop in 8 fixed lanes (pair_lanes.hpp) evaluates the viscosity and its
- *  heating. The viscosity is evaluated for every pair and kept for approaching ones (v_ij . r_ij < 0) by a
- *  select, so the loop has no branch.
+ *  @brief Pass 2 in two stages per particle, as pass 1 (gradient_pairs.cpp). Stage 1 reads the neighbours'
+ *  records (scalar loads, or whole records transposed at the AVX2 and AVX-512 levels), sums the stress force
+ *  in list order and writes what the viscosity needs to a contiguous scratch; then one loop in 8 fixed lanes
+ * (pair_lanes.hpp) evaluates the viscosity and its heating. The viscosity is evaluated for every pair and
+ * kept for approaching ones (v_ij . r_ij < 0) by a select, so the loop has no branch.
  *
- *  The scalar loop binds the pass (its loads of the nine T_j, and its arithmetic), so it does as little as
- *  it can: the stress force sum_j V_j (T_i + T_j) g_ij is summed as T_i sum_j V_j g_ij + sum_j V_j T_j g_ij
- *  (9 adds per pair fewer), and the differences go to the scratch raw, for the lanes to form v_ij . r_ij,
- *  r_ij^2 and v_ij . g_ij. */
+ *  Stage 1 binds the pass (its arithmetic more than its loads: bench BM_ForcePassCachedRecords), so it does
+ *  as little as it can: the stress force sum_j V_j (T_i + T_j) g_ij is summed as T_i sum_j V_j g_ij + sum_j
+ * V_j T_j g_ij (9 adds per pair fewer), and the differences go to the scratch raw, for the lanes to form v_ij
+ * . r_ij, r_ij^2 and v_ij . g_ij. */
 #include "physics/force_pairs.hpp"
 
+#include "physics/gather_avx2.hpp"
 #include "physics/gather_avx512.hpp"
 #include "physics/pair_lanes.hpp"
 
@@ -23,9 +24,10 @@ namespace {
 
 constexpr int kFields = 11;  // scratch arrays per pair
 
-/// Wide: stage 1 by whole records (gather_avx512.hpp), at the AVX-512 level only. VarH: each pair's
-/// viscosity at its mean smoothing length (SphParams::variable_h), from the records' h.
-template <bool Wide, bool VarH>
+/// Level 4 (AVX-512): stage 1 by whole records (gather_avx512.hpp); level 3 (AVX2), and level 4 with
+/// variable h: by records in quarters (gather_avx2.hpp); 0: the scalar loop. VarH: each pair's viscosity at
+/// its mean smoothing length (SphParams::variable_h), from the records' h.
+template <int Level, bool VarH>
 [[gnu::always_inline]] inline double force_particle(Particles& P, const NeighborList& nl, const SphParams& sp,
                                                     const PassWorkspace& ws, std::size_t i,
                                                     std::vector<double>& scratch) {
@@ -47,10 +49,15 @@ template <bool Wide, bool VarH>
     double fsx = 0.0, fsy = 0.0, fsz = 0.0, sux = 0.0, suy = 0.0, suz = 0.0;
     std::uint32_t t = 0;
 #if FRAGSPH_ISA_LEVELS
-    if constexpr (Wide) {
+    if constexpr (Level >= 3) {
         double su[3] = {}, fs[3] = {};
         const avx512::ForceColumns c{DX, DY, DZ, DVX, DVY, DVZ, F, CS, RHO, MASS};
-        t = avx512::gather_force(nodes, me, ws.pair_j.data() + s0, ws.pair_f.data() + s0, m, c, su, fs);
+        const std::uint32_t* pj = ws.pair_j.data() + s0;
+        const double* pf = ws.pair_f.data() + s0;
+        if constexpr (Level == 4 && !VarH)
+            t = avx512::gather_force(nodes, me, pj, pf, m, c, su, fs);
+        else
+            t = avx2::gather_force<VarH>(nodes, me, pj, pf, m, c, HH, su, fs);
         sux = su[0], suy = su[1], suz = su[2], fsx = fs[0], fsy = fs[1], fsz = fs[2];
     }
 #endif
@@ -105,34 +112,34 @@ template <bool Wide, bool VarH>
     return lanes::max(mu_lane);
 }
 
-template <bool Wide>
+template <int Level>
 [[gnu::always_inline]] inline void block(Particles& P, const NeighborList& nl, const SphParams& sp,
                                          const PassWorkspace& ws, Field& mu_max, std::size_t i0,
                                          std::size_t i1) {
     thread_local std::vector<double> scratch;  // per thread, kept: nothing is allocated once warm
-    if (sp.variable_h) {                       // the scalar stage 1, which gathers h
+    if (sp.variable_h) {
         for (std::size_t i = i0; i < i1; ++i)
-            mu_max[i] = force_particle<false, true>(P, nl, sp, ws, i, scratch);
+            mu_max[i] = force_particle<Level, true>(P, nl, sp, ws, i, scratch);
         return;
     }
-    for (std::size_t i = i0; i < i1; ++i) mu_max[i] = force_particle<Wide, false>(P, nl, sp, ws, i, scratch);
+    for (std::size_t i = i0; i < i1; ++i) mu_max[i] = force_particle<Level, false>(P, nl, sp, ws, i, scratch);
 }
 
 void block_baseline(Particles& P, const NeighborList& nl, const SphParams& sp, const PassWorkspace& ws,
                     Field& mu_max, std::size_t i0, std::size_t i1) {
-    block<false>(P, nl, sp, ws, mu_max, i0, i1);
+    block<0>(P, nl, sp, ws, mu_max, i0, i1);
 }
 
 #if FRAGSPH_ISA_LEVELS
 [[gnu::target("arch=x86-64-v3")]] void block_v3(Particles& P, const NeighborList& nl, const SphParams& sp,
                                                 const PassWorkspace& ws, Field& mu_max, std::size_t i0,
                                                 std::size_t i1) {
-    block<false>(P, nl, sp, ws, mu_max, i0, i1);
+    block<3>(P, nl, sp, ws, mu_max, i0, i1);
 }
 [[gnu::target("arch=x86-64-v4")]] void block_v4(Particles& P, const NeighborList& nl, const SphParams& sp,
                                                 const PassWorkspace& ws, Field& mu_max, std::size_t i0,
                                                 std::size_t i1) {
-    block<true>(P, nl, sp, ws, mu_max, i0, i1);
+    block<4>(P, nl, sp, ws, mu_max, i0, i1);
 }
 #endif
 

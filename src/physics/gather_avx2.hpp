@@ -3,7 +3,9 @@
  *  at a time, each 64-byte record loaded as two halves and transposed (4 x 4) into columns; the pairs within
  *  the support are packed to the front by permutations from a 16-entry table, AVX2 having no compress. The
  *  same IEEE operations in the same order as the scalar loop and the same pairs in the same order, so every
- *  level gives the same bits (test IsaLevels). */
+ *  level gives the same bits (test IsaLevels). Pass 2's stage 1 (gather_force) likewise: four records at a
+ *  time in five quarters, the per-pair terms in vectors, added to the stress sums one lane after the other.
+ */
 #pragma once
 
 #include <cstdint>
@@ -84,6 +86,57 @@ template <bool Contact, bool PairSupport = false>
     }
     done = t;
     return k;
+}
+
+/// One row of T_j u: (T0 ux + T1 uy) + T2 uz, grouped as the scalar expression groups it.
+[[gnu::target("arch=x86-64-v3")]] inline __m256d stress_row(__m256d t0, __m256d t1, __m256d t2, __m256d ux,
+                                                            __m256d uy, __m256d uz) {
+    return _mm256_add_pd(_mm256_add_pd(_mm256_mul_pd(t0, ux), _mm256_mul_pd(t1, uy)), _mm256_mul_pd(t2, uz));
+}
+
+/// Pass 2's stage 1 for the first (count / 4) * 4 pairs, as avx512::gather_force (the same columns, the
+/// same sums pair after pair in list order); with VarH also each pair's mean smoothing length into hh.
+template <bool VarH>
+[[gnu::target("arch=x86-64-v3")]] inline std::uint32_t gather_force(
+    const ForceNode* nodes, const ForceNode& me, const std::uint32_t* pj, const double* pf,
+    std::uint32_t count, const avx512::ForceColumns& col, double* hh, double su[3], double fs[3]) {
+    static_assert(sizeof(ForceNode) == 192 && alignof(ForceNode) >= 32, "quarters of 32 aligned bytes");
+    const __m256d mx = _mm256_set1_pd(me.x), my = _mm256_set1_pd(me.y), mz = _mm256_set1_pd(me.z);
+    const __m256d mvx = _mm256_set1_pd(me.vx), mvy = _mm256_set1_pd(me.vy), mvz = _mm256_set1_pd(me.vz);
+    const __m256d mh = _mm256_set1_pd(me.h), half = _mm256_set1_pd(0.5);
+    alignas(32) double lane[6][4];
+    std::uint32_t s = 0;
+    for (; s + 4 <= count; s += 4) {
+        // Quarter k of the four records: x y z vx | vy vz vol mass | rho cs T0 T1 | T2 T3 T4 T5 | T6 T7 T8 h.
+        __m256d c[5][4];
+        for (int k = 0; k < 5; ++k) {
+            __m256d r[4];
+            for (int q = 0; q < 4; ++q) r[q] = _mm256_load_pd(&nodes[pj[s + q]].x + 4 * k);
+            transpose4(r, c[k]);
+        }
+        const __m256d f = _mm256_loadu_pd(pf + s);
+        const __m256d dx = _mm256_sub_pd(mx, c[0][0]), dy = _mm256_sub_pd(my, c[0][1]),
+                      dz = _mm256_sub_pd(mz, c[0][2]);
+        const __m256d gx = _mm256_mul_pd(dx, f), gy = _mm256_mul_pd(dy, f), gz = _mm256_mul_pd(dz, f);
+        const __m256d vol = c[1][2];
+        const __m256d ux = _mm256_mul_pd(vol, gx), uy = _mm256_mul_pd(vol, gy), uz = _mm256_mul_pd(vol, gz);
+        _mm256_store_pd(lane[0], ux), _mm256_store_pd(lane[1], uy), _mm256_store_pd(lane[2], uz);
+        _mm256_store_pd(lane[3], stress_row(c[2][2], c[2][3], c[3][0], ux, uy, uz));
+        _mm256_store_pd(lane[4], stress_row(c[3][1], c[3][2], c[3][3], ux, uy, uz));
+        _mm256_store_pd(lane[5], stress_row(c[4][0], c[4][1], c[4][2], ux, uy, uz));
+        _mm256_storeu_pd(col.dx + s, dx), _mm256_storeu_pd(col.dy + s, dy), _mm256_storeu_pd(col.dz + s, dz);
+        _mm256_storeu_pd(col.dvx + s, _mm256_sub_pd(mvx, c[0][3]));
+        _mm256_storeu_pd(col.dvy + s, _mm256_sub_pd(mvy, c[1][0]));
+        _mm256_storeu_pd(col.dvz + s, _mm256_sub_pd(mvz, c[1][1]));
+        _mm256_storeu_pd(col.f + s, f), _mm256_storeu_pd(col.mass + s, c[1][3]);
+        _mm256_storeu_pd(col.rho + s, c[2][0]), _mm256_storeu_pd(col.cs + s, c[2][1]);
+        if constexpr (VarH) _mm256_storeu_pd(hh + s, _mm256_mul_pd(half, _mm256_add_pd(mh, c[4][3])));
+        for (int l = 0; l < 4; ++l) {
+            su[0] += lane[0][l], su[1] += lane[1][l], su[2] += lane[2][l];
+            fs[0] += lane[3][l], fs[1] += lane[4][l], fs[2] += lane[5][l];
+        }
+    }
+    return s;
 }
 
 }  // namespace fragsph::avx2

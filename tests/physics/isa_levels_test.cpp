@@ -124,8 +124,9 @@ TEST(IsaLevels, GradientPassMatchesAPlainPairLoop) {
 
 // Variable h (SphParams::variable_h, each pair at its mean h) at every level: the same bits, and stage 1
 // keeps exactly the listed pairs within their own support |r_ij| < h_i + h_j, not those within twice the
-// largest h the lists are built for (GradientNode::aux), with B summed from grad W at h_ij.
-TEST(IsaLevels, VariableHGradientPassKeepsEachPairWithinItsOwnSupport) {
+// largest h the lists are built for (GradientNode::aux), with B summed from grad W at h_ij; pass 2 gives
+// the same bits at every level.
+TEST(IsaLevels, VariableHPassesKeepEachPairWithinItsOwnSupport) {
     Set s = jittered_sphere(KernelKind::CubicSpline);
     const double h0 = s.sp.kernel.h;
     std::mt19937_64 rng(7);
@@ -173,6 +174,26 @@ TEST(IsaLevels, VariableHGradientPassKeepsEachPairWithinItsOwnSupport) {
         }
     }
     EXPECT_GT(beyond_own, 0u);  // pairs that only the per-pair test leaves out occurred
+
+    // Pass 2 with variable h (each pair's viscosity at h_ij): the same bits at every level.
+    std::uniform_real_distribution<double> w(-1.0, 1.0);
+    for (std::size_t i = 0; i < s.P.n_real; ++i) {
+        for (int c = 0; c < 9; ++c) s.P.T.c[c][i] = 1e8 * w(rng);
+        s.P.cs[i] = 5000.0 + 500.0 * w(rng);
+    }
+    gradient_pass(s.P, s.nl, s.sp, ref_ws, Isa::Baseline);
+    Field mu_ref, mu;
+    std::fill(s.P.de.begin(), s.P.de.end(), 0.0);
+    force_pass(s.P, s.nl, s.sp, ref_ws, mu_ref, 0.0, Isa::Baseline);
+    const Particles ref2 = s.P;
+    for (Isa isa : supported_isas()) {
+        std::fill(s.P.de.begin(), s.P.de.end(), 0.0);
+        force_pass(s.P, s.nl, s.sp, ref_ws, mu, 0.0, isa);
+        EXPECT_TRUE(same_bits(s.P.acc.x, ref2.acc.x) && same_bits(s.P.acc.y, ref2.acc.y) &&
+                    same_bits(s.P.acc.z, ref2.acc.z))
+            << isa_name(isa);
+        EXPECT_TRUE(same_bits(s.P.de, ref2.de) && same_bits(mu, mu_ref)) << isa_name(isa);
+    }
 }
 
 // Pass 2 (no artificial stress, no penalty) at every level: the same bits in acc, de and mu_max; and the
