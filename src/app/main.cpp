@@ -42,7 +42,8 @@ int main(int argc, char** argv) {
     auto* study =
         app.add_subcommand("study", "run a study: ensembles x velocities x sizes x regimes (resumable)");
     study->add_option("deck", so.deck, "study deck (TOML)")->required();
-    study->add_option("--jobs,-j", so.jobs, "concurrent runs (default: cores / study.threads)");
+    study->add_option("--jobs,-j", so.jobs, "concurrent runs (0 or absent: cores / study.threads)")
+        ->check(CLI::Range(0, 4096));
     study->add_option("--shard", so.shard, "i/n: run only every n-th run starting at i (job arrays)");
     study->add_flag("--quiet,-q", so.quiet, "no progress lines");
     study->add_flag("--plan", so.plan,

@@ -50,6 +50,8 @@ touch "$d/file"
 expect 2 "--out $d/file: exists and is not a directory" -- "$bin" run --out "$d/file"
 expect 2 "--threads: Value -1 not in range 0 to 1000000" -- "$bin" run --threads -1 --out "$d/o"
 expect 2 "The following argument was not expected: --bogus" -- "$bin" run --bogus
+mkdir -p "$d/sd" && printf '[study]\nout = "%s/st"\n[sizes]\ndiameters = ["2 mm"]\n[velocities]\nlist = ["0.5 km/s"]\n' "$d" > "$d/sd/study.toml"
+expect 2 "--jobs: Value -1 not in range 0 to 4096" -- "$bin" study "$d/sd/study.toml" --jobs -1
 expect 0 "warning: --threads 5000 is more than the" -- "$bin" run --threads 5000 --set run.max_steps=1 -q --out "$d/o"
 expect 2 "key 'body.inner_radius': 3 cm is not at least one lattice period (0.198 mm) below body.radius = 3.2 mm" -- "$bin" run --set body.shape=ring --out "$d/o"
 # --dry-run resolves and estimates, and writes nothing.
