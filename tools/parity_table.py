@@ -3,7 +3,8 @@
 
     tools/parity_table.py LABEL=STUDY_DIR [LABEL=STUDY_DIR ...]
 
-For each study (a `fragsph study` output directory: study.json, and runs/ for the cost) and each series,
+For each study (a `fragsph study` output directory: study.json, and runs/ for the cost; or a collected
+store of results/parity/, with its runs under store/) and each series,
 one row: V_c with its bootstrap sd (link 1.5 a) and whether the study judged it resolved, the peak height
 of M_avr/m_tot, the break-up velocity (where the mean largest fragment first falls below one half of the
 mass, interpolated), V_c at the links 1.2 a and 2.4 a, and the median core-seconds per run (each run is one
@@ -26,7 +27,9 @@ def breakup(velocities, largest):
 
 def cost(study_dir):
     walls = []
-    for f in glob.glob(os.path.join(study_dir, "runs", "*", "summary.json")):
+    # A study's output directory, or a collected one (results/parity/*: the runs under store/).
+    for f in glob.glob(os.path.join(study_dir, "runs", "*", "summary.json")) + glob.glob(
+            os.path.join(study_dir, "store", "runs", "*", "summary.json")):
         s = json.load(open(f))
         if s.get("stop_reason") != "interrupted":
             walls.append(s["wall_seconds"])

@@ -1,0 +1,31 @@
+#!/usr/bin/env bash
+# The parity deliverables of docs/parity.md from the collected stores in results/parity/ (study.json,
+# table2.csv, store/runs/ each):
+#   results/parity/ablation.md  the ablation table over every store, beside the corrected scheme's
+#                               N = 1839 study (tools/parity_table.py);
+#   results/parity/table2.csv   LS-DYNA's scheme over the sizes run so far, in the layout `fragsph fit`
+#                               reads, with fit.json, fig3 and vc_vs_N beside the paper's Table 2
+#                               (tests/study/table2.csv), by tools/plot.py --fig3.
+# Usage: tools/parity_report.sh [FRAGSPH]   (the binary that fits; default build/fragsph)
+set -euo pipefail
+cd "$(dirname "$0")/.."
+bin=${1:-build/fragsph}
+py=/usr/bin/python3
+r=results/parity
+args=(corrected=results/repro/D3mm)
+for d in "$r"/D*/; do
+  [ -f "$d/study.json" ] && args+=("$(basename "$d")=$d")
+done
+$py tools/parity_table.py "${args[@]}" > "$r/ablation.md"
+# LS-DYNA's scheme, one store per size: the row at N = 17269 once it is collected, else the first look.
+sizes=()
+for n in D3mm-ls-dyna D4mm-ls-dyna D5mm-ls-dyna; do
+  [ -f "$r/$n/table2.csv" ] && sizes+=("$r/$n/table2.csv")
+done
+if [ -f "$r/D6.35mm-ls-dyna-row/table2.csv" ]; then
+  sizes+=("$r/D6.35mm-ls-dyna-row/table2.csv")
+elif [ -f "$r/D6.35mm-ls-dyna/table2.csv" ]; then
+  sizes+=("$r/D6.35mm-ls-dyna/table2.csv")
+fi
+$py tools/plot.py --fig3 "${sizes[@]}" --compare tests/study/table2.csv --fragsph "$bin" --out "$r" > /dev/null
+echo "wrote $r/ablation.md, $r/table2.csv, $r/fit.json, $r/fig3.*, $r/vc_vs_N.*"
