@@ -58,6 +58,87 @@ template <class T>
 bool same_bits(const std::vector<T>& a, const std::vector<T>& b) {
     return a.size() == b.size() && std::memcmp(a.data(), b.data(), a.size() * sizeof(T)) == 0;
 }
+/// Pass 1 at the baseline level into ref_ws (returned: the particles after it), then at every level this
+/// CPU runs, each expected to give the same bits in L, C and the compacted pairs.
+Particles gradient_pass_at_every_level(Set& s, PassWorkspace& ref_ws) {
+    gradient_pass(s.P, s.nl, s.sp, ref_ws, Isa::Baseline);
+    const Particles ref = s.P;
+    for (Isa isa : supported_isas()) {
+        PassWorkspace ws;
+        gradient_pass(s.P, s.nl, s.sp, ws, isa);
+        for (int c = 0; c < 9; ++c) {
+            EXPECT_TRUE(same_bits(s.P.L.c[c], ref.L.c[c])) << isa_name(isa) << " L component " << c;
+            EXPECT_TRUE(same_bits(s.P.corr.c[c], ref.corr.c[c])) << isa_name(isa) << " C component " << c;
+        }
+        EXPECT_TRUE(same_bits(ws.pair_n, ref_ws.pair_n)) << isa_name(isa);
+        for (std::size_t i = 0; i < s.P.n_real; ++i) {
+            for (std::uint32_t k = s.nl.offset[i]; k < s.nl.offset[i] + ws.pair_n[i]; ++k) {
+                EXPECT_TRUE(ws.pair_f[k] == ref_ws.pair_f[k] && ws.pair_j[k] == ref_ws.pair_j[k])
+                    << isa_name(isa) << " particle " << i;
+            }
+        }
+    }
+    return ref;
+}
+/// Pass 1 (its results in `after` and ws) against a plain loop over the lists with the pair factor
+/// factor(i, j, d): the compacted pairs are the listed ones with a factor != 0, in list order, and
+/// C^T B = I where the gradients are corrected, B = sum_j V_j (r_j - r_i) (x) grad_i W_ij. Returns how many
+/// listed pairs with factor 0 satisfy counted(d).
+template <class Factor, class Counted>
+std::size_t check_against_plain_pair_loop(const Set& s, const Particles& after, const PassWorkspace& ws,
+                                          Factor factor, Counted counted) {
+    std::size_t zero_pairs = 0;
+    for (std::size_t i = 0; i < s.P.n_real; ++i) {
+        Mat3 B = Mat3::Zero();
+        std::vector<std::uint32_t> inside;
+        for (std::uint32_t t = s.nl.offset[i]; t < s.nl.offset[i + 1]; ++t) {
+            const std::uint32_t j = s.nl.index[t];
+            const Vec3 d = s.P.r.get(i) - s.P.r.get(j);
+            const double f = factor(i, j, d);
+            if (f == 0.0) {
+                zero_pairs += counted(d) ? 1 : 0;
+                continue;
+            }
+            inside.push_back(j);
+            B -= (s.P.mass[j] / s.P.rho[j] * f) * d * d.transpose();
+        }
+        EXPECT_EQ(ws.pair_n[i], inside.size()) << "particle " << i;
+        for (std::size_t t = 0; t < inside.size() && t < ws.pair_n[i]; ++t)
+            EXPECT_EQ(ws.pair_j[s.nl.offset[i] + t], inside[t]) << "particle " << i;
+        const Mat3 C = after.corr.get(i);
+        if (C != Mat3::Identity()) {
+            EXPECT_LT((C.transpose() * B - Mat3::Identity()).norm(), 1e-12) << i;
+        }
+    }
+    return zero_pairs;
+}
+/// Random stresses T and sound speeds for pass 2.
+void random_stress(Set& s, std::uint64_t seed) {
+    std::mt19937_64 rng(seed);
+    std::uniform_real_distribution<double> u(-1.0, 1.0);
+    for (std::size_t i = 0; i < s.P.n_real; ++i) {
+        for (int c = 0; c < 9; ++c) s.P.T.c[c][i] = 1e8 * u(rng);
+        s.P.cs[i] = 5000.0 + 500.0 * u(rng);
+    }
+}
+/// Pass 2 at the baseline level (returned: the particles after it, with mu_max), then at every level this
+/// CPU runs, each expected to give the same bits in acc, de and mu_max.
+std::pair<Particles, Field> force_pass_at_every_level(Set& s, PassWorkspace& ws) {
+    Field mu_ref, mu;
+    std::fill(s.P.de.begin(), s.P.de.end(), 0.0);
+    force_pass(s.P, s.nl, s.sp, ws, mu_ref, 0.0, Isa::Baseline);
+    const Particles ref = s.P;
+    for (Isa isa : supported_isas()) {
+        std::fill(s.P.de.begin(), s.P.de.end(), 0.0);
+        force_pass(s.P, s.nl, s.sp, ws, mu, 0.0, isa);
+        EXPECT_TRUE(same_bits(s.P.acc.x, ref.acc.x) && same_bits(s.P.acc.y, ref.acc.y) &&
+                    same_bits(s.P.acc.z, ref.acc.z))
+            << isa_name(isa);
+        EXPECT_TRUE(same_bits(s.P.de, ref.de)) << isa_name(isa);
+        EXPECT_TRUE(same_bits(mu, mu_ref)) << isa_name(isa);
+    }
+    return {ref, mu_ref};
+}
 }  // namespace
 
 TEST(IsaLevels, GradientPassGivesTheSameBitsAtEveryLevel) {
@@ -69,23 +150,7 @@ TEST(IsaLevels, GradientPassGivesTheSameBitsAtEveryLevel) {
             ASSERT_GT(s.P.n_ghost(), 0u);
         }
         PassWorkspace ref_ws;
-        gradient_pass(s.P, s.nl, s.sp, ref_ws, Isa::Baseline);
-        const Particles ref = s.P;
-        for (Isa isa : supported_isas()) {
-            PassWorkspace ws;
-            gradient_pass(s.P, s.nl, s.sp, ws, isa);
-            for (int c = 0; c < 9; ++c) {
-                EXPECT_TRUE(same_bits(s.P.L.c[c], ref.L.c[c])) << isa_name(isa) << " L component " << c;
-                EXPECT_TRUE(same_bits(s.P.corr.c[c], ref.corr.c[c])) << isa_name(isa) << " C component " << c;
-            }
-            EXPECT_TRUE(same_bits(ws.pair_n, ref_ws.pair_n)) << isa_name(isa);
-            for (std::size_t i = 0; i < s.P.n_real; ++i) {
-                for (std::uint32_t k = s.nl.offset[i]; k < s.nl.offset[i] + ws.pair_n[i]; ++k) {
-                    ASSERT_TRUE(ws.pair_f[k] == ref_ws.pair_f[k] && ws.pair_j[k] == ref_ws.pair_j[k])
-                        << isa_name(isa) << " particle " << i;
-                }
-            }
-        }
+        gradient_pass_at_every_level(s, ref_ws);
         std::cout << "levels run: " << supported_isas().size() << " (best " << isa_name(best_isa()) << ")\n";
     }
 }
@@ -97,28 +162,9 @@ TEST(IsaLevels, GradientPassMatchesAPlainPairLoop) {
     PassWorkspace ws;
     gradient_pass(s.P, s.nl, s.sp, ws);
     const Kernel& k = s.sp.kernel;
-    std::size_t skin_pairs = 0;
-    for (std::size_t i = 0; i < s.P.n_real; ++i) {
-        Mat3 B = Mat3::Zero();
-        std::vector<std::uint32_t> inside;
-        for (std::uint32_t t = s.nl.offset[i]; t < s.nl.offset[i + 1]; ++t) {
-            const std::uint32_t j = s.nl.index[t];
-            const Vec3 d = s.P.r.get(i) - s.P.r.get(j);
-            const double f = k.grad_factor(d.squaredNorm());
-            if (f == 0.0) {
-                ++skin_pairs;
-                continue;
-            }
-            inside.push_back(j);
-            B -= (s.P.mass[j] / s.P.rho[j] * f) * d * d.transpose();
-        }
-        ASSERT_EQ(ws.pair_n[i], inside.size()) << "particle " << i;
-        for (std::size_t t = 0; t < inside.size(); ++t) ASSERT_EQ(ws.pair_j[s.nl.offset[i] + t], inside[t]);
-        const Mat3 C = s.P.corr.get(i);
-        if (C != Mat3::Identity()) {
-            EXPECT_LT((C.transpose() * B - Mat3::Identity()).norm(), 1e-12) << i;
-        }
-    }
+    const std::size_t skin_pairs = check_against_plain_pair_loop(
+        s, s.P, ws, [&](std::size_t, std::size_t, const Vec3& d) { return k.grad_factor(d.squaredNorm()); },
+        [](const Vec3&) { return true; });
     EXPECT_GT(skin_pairs, 0u);  // the lists' skin was exercised
 }
 
@@ -139,88 +185,32 @@ TEST(IsaLevels, VariableHPassesKeepEachPairWithinItsOwnSupport) {
     g.build(s.P.r.x, s.P.r.y, s.P.r.z, reach);
     s.nl.build(s.P, g, reach);
     PassWorkspace ref_ws;
-    gradient_pass(s.P, s.nl, s.sp, ref_ws, Isa::Baseline);
-    const Particles ref = s.P;
-    for (Isa isa : supported_isas()) {
-        PassWorkspace ws;
-        gradient_pass(s.P, s.nl, s.sp, ws, isa);
-        for (int c = 0; c < 9; ++c)
-            EXPECT_TRUE(same_bits(s.P.L.c[c], ref.L.c[c])) << isa_name(isa) << " L " << c;
-        ASSERT_TRUE(same_bits(ws.pair_n, ref_ws.pair_n)) << isa_name(isa);
-    }
+    const Particles ref = gradient_pass_at_every_level(s, ref_ws);
     const Kernel& k = s.sp.kernel;
-    std::size_t beyond_own = 0;  // listed pairs within 2 h_max but beyond their own support
     const double h_top = *std::max_element(s.P.h.begin(), s.P.h.end());
-    for (std::size_t i = 0; i < s.P.n_real; ++i) {
-        Mat3 B = Mat3::Zero();
-        std::vector<std::uint32_t> inside;
-        for (std::uint32_t t = s.nl.offset[i]; t < s.nl.offset[i + 1]; ++t) {
-            const std::uint32_t j = s.nl.index[t];
-            const Vec3 d = s.P.r.get(i) - s.P.r.get(j);
-            const double f = k.grad_factor_at(d.squaredNorm(), 0.5 * (s.P.h[i] + s.P.h[j]));
-            if (f == 0.0) {
-                beyond_own += d.norm() < 2.0 * h_top ? 1 : 0;
-                continue;
-            }
-            inside.push_back(j);
-            B -= (s.P.mass[j] / s.P.rho[j] * f) * d * d.transpose();
-        }
-        ASSERT_EQ(ref_ws.pair_n[i], inside.size()) << "particle " << i;
-        for (std::size_t t = 0; t < inside.size(); ++t)
-            ASSERT_EQ(ref_ws.pair_j[s.nl.offset[i] + t], inside[t]);
-        const Mat3 C = ref.corr.get(i);
-        if (C != Mat3::Identity()) {
-            EXPECT_LT((C.transpose() * B - Mat3::Identity()).norm(), 1e-12) << i;
-        }
-    }
+    // Listed pairs within 2 h_max but beyond their own support.
+    const std::size_t beyond_own = check_against_plain_pair_loop(
+        s, ref, ref_ws,
+        [&](std::size_t i, std::size_t j, const Vec3& d) {
+            return k.grad_factor_at(d.squaredNorm(), 0.5 * (s.P.h[i] + s.P.h[j]));
+        },
+        [&](const Vec3& d) { return d.norm() < 2.0 * h_top; });
     EXPECT_GT(beyond_own, 0u);  // pairs that only the per-pair test leaves out occurred
 
     // Pass 2 with variable h (each pair's viscosity at h_ij): the same bits at every level.
-    std::uniform_real_distribution<double> w(-1.0, 1.0);
-    for (std::size_t i = 0; i < s.P.n_real; ++i) {
-        for (int c = 0; c < 9; ++c) s.P.T.c[c][i] = 1e8 * w(rng);
-        s.P.cs[i] = 5000.0 + 500.0 * w(rng);
-    }
+    random_stress(s, 11);
     gradient_pass(s.P, s.nl, s.sp, ref_ws, Isa::Baseline);
-    Field mu_ref, mu;
-    std::fill(s.P.de.begin(), s.P.de.end(), 0.0);
-    force_pass(s.P, s.nl, s.sp, ref_ws, mu_ref, 0.0, Isa::Baseline);
-    const Particles ref2 = s.P;
-    for (Isa isa : supported_isas()) {
-        std::fill(s.P.de.begin(), s.P.de.end(), 0.0);
-        force_pass(s.P, s.nl, s.sp, ref_ws, mu, 0.0, isa);
-        EXPECT_TRUE(same_bits(s.P.acc.x, ref2.acc.x) && same_bits(s.P.acc.y, ref2.acc.y) &&
-                    same_bits(s.P.acc.z, ref2.acc.z))
-            << isa_name(isa);
-        EXPECT_TRUE(same_bits(s.P.de, ref2.de) && same_bits(mu, mu_ref)) << isa_name(isa);
-    }
+    force_pass_at_every_level(s, ref_ws);
 }
 
 // Pass 2 (no artificial stress, no penalty) at every level: the same bits in acc, de and mu_max; and the
 // values of a plain pair loop over the compacted pairs (momentum with T = sigma C, Monaghan viscosity).
 TEST(IsaLevels, ForcePassGivesTheSameBitsAtEveryLevelAndThePairLoopValues) {
     Set s = jittered_sphere(KernelKind::CubicSpline);
-    std::mt19937_64 rng(5);
-    std::uniform_real_distribution<double> u(-1.0, 1.0);
-    for (std::size_t i = 0; i < s.P.n_real; ++i) {
-        for (int c = 0; c < 9; ++c) s.P.T.c[c][i] = 1e8 * u(rng);
-        s.P.cs[i] = 5000.0 + 500.0 * u(rng);
-    }
+    random_stress(s, 5);
     PassWorkspace ws;
     gradient_pass(s.P, s.nl, s.sp, ws);
-    Field mu_ref, mu;
-    std::fill(s.P.de.begin(), s.P.de.end(), 0.0);
-    force_pass(s.P, s.nl, s.sp, ws, mu_ref, 0.0, Isa::Baseline);
-    const Particles ref = s.P;
-    for (Isa isa : supported_isas()) {
-        std::fill(s.P.de.begin(), s.P.de.end(), 0.0);
-        force_pass(s.P, s.nl, s.sp, ws, mu, 0.0, isa);
-        EXPECT_TRUE(same_bits(s.P.acc.x, ref.acc.x) && same_bits(s.P.acc.y, ref.acc.y) &&
-                    same_bits(s.P.acc.z, ref.acc.z))
-            << isa_name(isa);
-        EXPECT_TRUE(same_bits(s.P.de, ref.de)) << isa_name(isa);
-        EXPECT_TRUE(same_bits(mu, mu_ref)) << isa_name(isa);
-    }
+    const auto [ref, mu_ref] = force_pass_at_every_level(s, ws);
     const double h = s.sp.kernel.h, eta2 = 0.01 * h * h;
     std::size_t approaching = 0;
     for (std::size_t i = 0; i < s.P.n_real; ++i) {
