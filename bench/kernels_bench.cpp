@@ -83,7 +83,7 @@ static void force(benchmark::State& st, Isa isa) {
     PassWorkspace ws;
     gradient_pass(P, s.prop.neighbors(), s.cfg.prop.sph, ws);
     Field mu;
-    for (auto _ : st) force_pass(P, s.prop.neighbors(), s.cfg.prop.sph, ws, mu, 0.0, isa);
+    for (auto _ : st) force_pass(P, s.cfg.prop.sph, ws, mu, 0.0, isa);
     per_particle(st, P.n_real);
 }
 
@@ -115,9 +115,9 @@ static void BM_ForcePassCachedRecords(benchmark::State& st) {
     const std::size_t n = P.n_real;
     for (std::size_t i = 0; i < n; ++i)
         for (std::uint32_t t = 0; t < ws.pair_n[i]; ++t)
-            ws.pair_j[nl.offset[i] + t] = static_cast<std::uint32_t>((i + 1 + t % 32) % n);
+            ws.pair_j_mut(i)[t] = static_cast<std::uint32_t>((i + 1 + t % 32) % n);
     Field mu;
-    for (auto _ : st) force_pass(P, nl, s.cfg.prop.sph, ws, mu, 0.0, best_isa());
+    for (auto _ : st) force_pass(P, s.cfg.prop.sph, ws, mu, 0.0, best_isa());
     per_particle(st, n);
 }
 BENCHMARK(BM_ForcePassCachedRecords)->Unit(benchmark::kMillisecond);

@@ -28,14 +28,16 @@ constexpr int kFields = 11;  // scratch arrays per pair
 /// variable h: by records in quarters (gather_avx2.hpp); 0: the scalar loop. VarH: each pair's viscosity at
 /// its mean smoothing length (SphParams::variable_h), from the records' h.
 template <int Level, bool VarH>
-[[gnu::always_inline]] inline double force_particle(Particles& P, const NeighborList& nl, const SphParams& sp,
+[[gnu::always_inline]] inline double force_particle(Particles& P, const SphParams& sp,
                                                     const PassWorkspace& ws, std::size_t i,
                                                     std::vector<double>& scratch) {
     const ForceNode* nodes = ws.force.data();
     const ForceNode& me = nodes[i];
     const double h = sp.kernel.h, eta2 = sp.av_eta * sp.av_eta * h * h;
     const double alpha = sp.av_alpha, beta = sp.av_beta;
-    const std::uint32_t s0 = nl.offset[i], m = ws.pair_n[i];
+    const std::uint32_t m = ws.pair_n[i];
+    const double* pf = ws.pair_f(i);
+    const std::uint32_t* pj = ws.pair_j(i);
     const std::size_t cap = m + lanes::kLanes;
     if (scratch.size() < kFields * cap) scratch.resize(kFields * cap);
     double* col[kFields];
@@ -52,8 +54,6 @@ template <int Level, bool VarH>
     if constexpr (Level >= 3) {
         double su[3] = {}, fs[3] = {};
         const avx512::ForceColumns c{DX, DY, DZ, DVX, DVY, DVZ, F, CS, RHO, MASS};
-        const std::uint32_t* pj = ws.pair_j.data() + s0;
-        const double* pf = ws.pair_f.data() + s0;
         if constexpr (Level == 4 && !VarH)
             t = avx512::gather_force(nodes, me, pj, pf, m, c, su, fs);
         else
@@ -62,8 +62,8 @@ template <int Level, bool VarH>
     }
 #endif
     for (; t < m; ++t) {  // the pairs, or what the wide loop left of them
-        const ForceNode& nb = nodes[ws.pair_j[s0 + t]];
-        const double f = ws.pair_f[s0 + t];
+        const ForceNode& nb = nodes[pj[t]];
+        const double f = pf[t];
         const double dx = me.x - nb.x, dy = me.y - nb.y, dz = me.z - nb.z;
         const double gx = dx * f, gy = dy * f, gz = dz * f;
         add_split_stress_pair(nb.T, nb.vol, gx, gy, gz, sux, suy, suz, fsx, fsy, fsz);
@@ -113,46 +113,42 @@ template <int Level, bool VarH>
 }
 
 template <int Level>
-[[gnu::always_inline]] inline void block(Particles& P, const NeighborList& nl, const SphParams& sp,
-                                         const PassWorkspace& ws, Field& mu_max, std::size_t i0,
-                                         std::size_t i1) {
+[[gnu::always_inline]] inline void block(Particles& P, const SphParams& sp, const PassWorkspace& ws,
+                                         Field& mu_max, std::size_t i0, std::size_t i1) {
     thread_local std::vector<double> scratch;  // per thread, kept: nothing is allocated once warm
     if (sp.variable_h) {
-        for (std::size_t i = i0; i < i1; ++i)
-            mu_max[i] = force_particle<Level, true>(P, nl, sp, ws, i, scratch);
+        for (std::size_t i = i0; i < i1; ++i) mu_max[i] = force_particle<Level, true>(P, sp, ws, i, scratch);
         return;
     }
-    for (std::size_t i = i0; i < i1; ++i) mu_max[i] = force_particle<Level, false>(P, nl, sp, ws, i, scratch);
+    for (std::size_t i = i0; i < i1; ++i) mu_max[i] = force_particle<Level, false>(P, sp, ws, i, scratch);
 }
 
-void block_baseline(Particles& P, const NeighborList& nl, const SphParams& sp, const PassWorkspace& ws,
-                    Field& mu_max, std::size_t i0, std::size_t i1) {
-    block<0>(P, nl, sp, ws, mu_max, i0, i1);
+void block_baseline(Particles& P, const SphParams& sp, const PassWorkspace& ws, Field& mu_max, std::size_t i0,
+                    std::size_t i1) {
+    block<0>(P, sp, ws, mu_max, i0, i1);
 }
 
 #if FRAGSPH_ISA_LEVELS
-[[gnu::target("arch=x86-64-v3")]] void block_v3(Particles& P, const NeighborList& nl, const SphParams& sp,
-                                                const PassWorkspace& ws, Field& mu_max, std::size_t i0,
-                                                std::size_t i1) {
-    block<3>(P, nl, sp, ws, mu_max, i0, i1);
+[[gnu::target("arch=x86-64-v3")]] void block_v3(Particles& P, const SphParams& sp, const PassWorkspace& ws,
+                                                Field& mu_max, std::size_t i0, std::size_t i1) {
+    block<3>(P, sp, ws, mu_max, i0, i1);
 }
-[[gnu::target("arch=x86-64-v4")]] void block_v4(Particles& P, const NeighborList& nl, const SphParams& sp,
-                                                const PassWorkspace& ws, Field& mu_max, std::size_t i0,
-                                                std::size_t i1) {
-    block<4>(P, nl, sp, ws, mu_max, i0, i1);
+[[gnu::target("arch=x86-64-v4")]] void block_v4(Particles& P, const SphParams& sp, const PassWorkspace& ws,
+                                                Field& mu_max, std::size_t i0, std::size_t i1) {
+    block<4>(P, sp, ws, mu_max, i0, i1);
 }
 #endif
 
 }  // namespace
 
-void force_block(Isa isa, Particles& P, const NeighborList& nl, const SphParams& sp, const PassWorkspace& ws,
-                 Field& mu_max, std::size_t i0, std::size_t i1) {
+void force_block(Isa isa, Particles& P, const SphParams& sp, const PassWorkspace& ws, Field& mu_max,
+                 std::size_t i0, std::size_t i1) {
 #if FRAGSPH_ISA_LEVELS
-    if (isa == Isa::V4) return block_v4(P, nl, sp, ws, mu_max, i0, i1);
-    if (isa == Isa::V3) return block_v3(P, nl, sp, ws, mu_max, i0, i1);
+    if (isa == Isa::V4) return block_v4(P, sp, ws, mu_max, i0, i1);
+    if (isa == Isa::V3) return block_v3(P, sp, ws, mu_max, i0, i1);
 #endif
     (void)isa;
-    block_baseline(P, nl, sp, ws, mu_max, i0, i1);
+    block_baseline(P, sp, ws, mu_max, i0, i1);
 }
 
 }  // namespace fragsph

@@ -8,7 +8,6 @@
 #include <vector>
 
 #include "core/isa.hpp"
-#include "core/neighbor_list.hpp"
 #include "core/particles.hpp"
 #include "physics/pair_terms.hpp"
 #include "physics/pass_types.hpp"
@@ -17,7 +16,7 @@ namespace fragsph {
 
 /// Pass 2 for the real particles [i0, i1): P.acc, the viscous heating added to P.de, and mu_max. Reads
 /// ws.force and the compacted pairs of pass 1. Identical results at every isa.
-void force_block(Isa isa, Particles& P, const NeighborList& nl, const SphParams& sp, const PassWorkspace& ws,
-                 Field& mu_max, std::size_t i0, std::size_t i1);
+void force_block(Isa isa, Particles& P, const SphParams& sp, const PassWorkspace& ws, Field& mu_max,
+                 std::size_t i0, std::size_t i1);
 
 }  // namespace fragsph

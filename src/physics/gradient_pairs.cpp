@@ -9,6 +9,7 @@
 #include "physics/gather_avx512.hpp"
 #include "physics/pair_lanes.hpp"
 
+#include <algorithm>
 #include <cstdint>
 #include <vector>
 
@@ -22,13 +23,34 @@ constexpr int kFields = 11;  // scratch arrays per pair
 /// Level 4 (AVX-512): stage 1 by whole records and a compress (gather_avx512.hpp); level 3 (AVX2): by
 /// records in halves and a permutation table (gather_avx2.hpp); 0: the scalar loop. VarH: each pair at its
 /// mean smoothing length (SphParams::variable_h), gathered after stage 1 from P.h.
+/// Per-thread scratch of one particle: the columns, and the gathered neighbour indices.
+struct Scratch {
+    std::vector<double> cols;
+    std::vector<std::uint32_t> j;
+};
+
+/// Grows v to at least n elements, within the capacity block_of reserved (no reallocation).
+template <class T>
+void grow(std::vector<T>& v, std::size_t n) {
+    if (v.size() < n) v.resize(n);
+}
+
+/// Reserves room in v for n elements, dropping its contents (pass 1 rewrites them) if it must move. It
+/// reserves twice n: a reserve is address space, only the pages the pairs fill become resident, and the
+/// lists of a run in the ls-dyna scheme lengthen up to ~1.8x, so the blocks move once or not at all.
+template <class T>
+void reserve_fresh(std::vector<T>& v, std::size_t n) {
+    if (v.capacity() >= n) return;
+    std::vector<T>().swap(v);
+    v.reserve(2 * n);
+}
+
 template <bool Contact, KernelKind K, int Level, bool VarH>
 [[gnu::always_inline]] inline void gradient_particle(Particles& P, const NeighborList& nl,
                                                      const SphParams& sp, PassWorkspace& ws, std::size_t i,
-                                                     std::vector<double>& scratch) {
+                                                     Scratch& scr, PairBlock& out, std::size_t& pos) {
     const GradientNode* nodes = ws.grad.data();
     const std::uint32_t* idx = nl.index.data();
-    std::uint32_t* pair_j = ws.pair_j.data();
     const Kernel kern = sp.kernel;
     const double support2 = kern.support() * kern.support();
     // Beyond this margin sqrt(r2)/h >= 2 whatever the rounding: the pair's factor is 0, so it is not
@@ -41,8 +63,10 @@ template <bool Contact, KernelKind K, int Level, bool VarH>
     const GradientNode me = nodes[i];
     const std::uint32_t s0 = nl.offset[i], s1 = nl.offset[i + 1];
     const std::size_t cap = s1 - s0 + lanes::kLanes;
-    if (scratch.size() < kFields * cap) scratch.resize(kFields * cap);
-    double *X = scratch.data(), *Y = X + cap, *Z = Y + cap, *U = Z + cap, *V = U + cap, *W = V + cap;
+    if (scr.cols.size() < kFields * cap) scr.cols.resize(kFields * cap);
+    if (scr.j.size() < cap) scr.j.resize(cap);
+    std::uint32_t* J = scr.j.data();  // the gathered pairs' indices, then the kept ones at the front
+    double *X = scr.cols.data(), *Y = X + cap, *Z = Y + cap, *U = Z + cap, *V = U + cap, *W = V + cap;
     double *VOL = W + cap, *R2 = VOL + cap, *CW = R2 + cap, *F = CW + cap, *HH = F + cap;
 
     // Stage 1: differences of the pairs within the support, in list order (branch-free append).
@@ -50,12 +74,11 @@ template <bool Contact, KernelKind K, int Level, bool VarH>
 #if FRAGSPH_ISA_LEVELS
     if constexpr (Level == 4 && !PairSupport) {
         const avx512::PairColumns col{X, Y, Z, U, V, W, VOL, R2, CW};
-        m = avx512::gather_pairs<Contact>(nodes, me, idx + s0, s1 - s0, skip_r2, col, pair_j + s0, 0);
+        m = avx512::gather_pairs<Contact>(nodes, me, idx + s0, s1 - s0, skip_r2, col, J, 0);
         s = s0 + (s1 - s0) / 8 * 8;
     } else if constexpr (Level >= 3) {  // PairSupport at level 4 too: the one wide form of its test
         const avx512::PairColumns col{X, Y, Z, U, V, W, VOL, R2, CW};
-        m = avx2::gather_pairs<Contact, PairSupport>(nodes, me, idx + s0, s1 - s0, skip_r2, col, pair_j + s0,
-                                                     0);
+        m = avx2::gather_pairs<Contact, PairSupport>(nodes, me, idx + s0, s1 - s0, skip_r2, col, J, 0);
         s = s0 + (s1 - s0) / 4 * 4;
     }
 #endif
@@ -68,7 +91,7 @@ template <bool Contact, KernelKind K, int Level, bool VarH>
         U[m] = nb.vx - me.vx, V[m] = nb.vy - me.vy, W[m] = nb.vz - me.vz, VOL[m] = nb.vol;
         // With contact planes, a pair with a ghost across one counts only while both ends hold.
         if constexpr (Contact) CW[m] = nb.aux >= 2.0 ? 1.0 : nb.aux * (me.aux - 2.0);
-        pair_j[s0 + m] = j;
+        J[m] = j;
         double lim = skip_r2;
         if constexpr (PairSupport) {
             const double hs = me.aux + nb.aux;
@@ -83,7 +106,7 @@ template <bool Contact, KernelKind K, int Level, bool VarH>
     if constexpr (VarH) {
         const double* h = P.h.data();
         const double hi = h[i];
-        for (std::uint32_t k = 0; k < m; ++k) HH[k] = 0.5 * (hi + h[pair_j[s0 + k]]);
+        for (std::uint32_t k = 0; k < m; ++k) HH[k] = 0.5 * (hi + h[J[k]]);
         for (std::uint32_t k = m; k < m_pad; ++k) HH[k] = hi, R2[k] = 16.0 * ws.h_max * ws.h_max;
     }
 
@@ -116,17 +139,24 @@ template <bool Contact, KernelKind K, int Level, bool VarH>
         }
     }
     // Pairs with f = 0 (the 1e-9 margin, or a contact pair that let go) are dropped; list order is kept.
-    double* pair_f = ws.pair_f.data() + s0;
+    // The factors go to the thread's block at once (a whole lane group may be written past the kept ones),
+    // the indices are compacted in the scratch and copied after them.
+    grow(out.f, pos + m + lanes::kLanes);
+    double* pair_f = out.f.data() + pos;
     std::uint32_t k = 0, t = 0;
 #if FRAGSPH_ISA_LEVELS
-    if constexpr (Level == 4) k = avx512::compact_pairs(F, m, pair_f, pair_j + s0, t);
-    if constexpr (Level == 3) k = avx2::compact_pairs(F, m, pair_f, pair_j + s0, t);
+    if constexpr (Level == 4) k = avx512::compact_pairs(F, m, pair_f, J, t);
+    if constexpr (Level == 3) k = avx2::compact_pairs(F, m, pair_f, J, t);
 #endif
     for (; t < m; ++t) {  // the pairs, or what the wide loop left of them
-        pair_f[k] = F[t], pair_j[s0 + k] = pair_j[s0 + t];
+        pair_f[k] = F[t], J[k] = J[t];
         k += F[t] != 0.0 ? 1u : 0u;
     }
+    grow(out.j, pos + k);
+    std::copy(J, J + k, out.j.begin() + static_cast<std::ptrdiff_t>(pos));
+    ws.pair_off[i] = static_cast<std::uint32_t>(pos);
     ws.pair_n[i] = k;
+    pos += k;
 
     double b[6], a[9];
     for (int c = 0; c < 6; ++c) b[c] = lanes::sum(acc[c]);
@@ -151,53 +181,56 @@ template <bool Contact, KernelKind K, int Level, bool VarH>
 /// once warm.
 template <int Level, bool VarH>
 [[gnu::always_inline]] inline void block_of(Particles& P, const NeighborList& nl, const SphParams& sp,
-                                            PassWorkspace& ws, std::size_t i0, std::size_t i1) {
-    thread_local std::vector<double> scratch;
+                                            PassWorkspace& ws, PairBlock& out) {
+    thread_local Scratch scr;
     constexpr KernelKind cubic = KernelKind::CubicSpline, wendland = KernelKind::WendlandC2;
     const bool c = sp.contact, w = sp.kernel.kind == wendland;
-    for (std::size_t i = i0; i < i1; ++i) {
+    // The block's pairs are at most its listed pairs (and a lane group the compaction may write past).
+    const std::size_t listed = nl.offset[out.i1] - nl.offset[out.i0] + lanes::kLanes;
+    reserve_fresh(out.f, listed), reserve_fresh(out.j, listed);
+    std::size_t pos = 0;
+    for (std::size_t i = out.i0; i < out.i1; ++i) {
         if (c)
-            w ? gradient_particle<true, wendland, Level, VarH>(P, nl, sp, ws, i, scratch)
-              : gradient_particle<true, cubic, Level, VarH>(P, nl, sp, ws, i, scratch);
+            w ? gradient_particle<true, wendland, Level, VarH>(P, nl, sp, ws, i, scr, out, pos)
+              : gradient_particle<true, cubic, Level, VarH>(P, nl, sp, ws, i, scr, out, pos);
         else
-            w ? gradient_particle<false, wendland, Level, VarH>(P, nl, sp, ws, i, scratch)
-              : gradient_particle<false, cubic, Level, VarH>(P, nl, sp, ws, i, scratch);
+            w ? gradient_particle<false, wendland, Level, VarH>(P, nl, sp, ws, i, scr, out, pos)
+              : gradient_particle<false, cubic, Level, VarH>(P, nl, sp, ws, i, scr, out, pos);
     }
 }
 
 template <int Level>
 [[gnu::always_inline]] inline void block(Particles& P, const NeighborList& nl, const SphParams& sp,
-                                         PassWorkspace& ws, std::size_t i0, std::size_t i1) {
-    sp.variable_h ? block_of<Level, true>(P, nl, sp, ws, i0, i1)
-                  : block_of<Level, false>(P, nl, sp, ws, i0, i1);
+                                         PassWorkspace& ws, PairBlock& out) {
+    sp.variable_h ? block_of<Level, true>(P, nl, sp, ws, out) : block_of<Level, false>(P, nl, sp, ws, out);
 }
 
 void block_baseline(Particles& P, const NeighborList& nl, const SphParams& sp, PassWorkspace& ws,
-                    std::size_t i0, std::size_t i1) {
-    block<0>(P, nl, sp, ws, i0, i1);
+                    PairBlock& out) {
+    block<0>(P, nl, sp, ws, out);
 }
 
 #if FRAGSPH_ISA_LEVELS
 [[gnu::target("arch=x86-64-v3")]] void block_v3(Particles& P, const NeighborList& nl, const SphParams& sp,
-                                                PassWorkspace& ws, std::size_t i0, std::size_t i1) {
-    block<3>(P, nl, sp, ws, i0, i1);
+                                                PassWorkspace& ws, PairBlock& out) {
+    block<3>(P, nl, sp, ws, out);
 }
 [[gnu::target("arch=x86-64-v4")]] void block_v4(Particles& P, const NeighborList& nl, const SphParams& sp,
-                                                PassWorkspace& ws, std::size_t i0, std::size_t i1) {
-    block<4>(P, nl, sp, ws, i0, i1);
+                                                PassWorkspace& ws, PairBlock& out) {
+    block<4>(P, nl, sp, ws, out);
 }
 #endif
 
 }  // namespace
 
 void gradient_block(Isa isa, Particles& P, const NeighborList& nl, const SphParams& sp, PassWorkspace& ws,
-                    std::size_t i0, std::size_t i1) {
+                    PairBlock& out) {
 #if FRAGSPH_ISA_LEVELS
-    if (isa == Isa::V4) return block_v4(P, nl, sp, ws, i0, i1);
-    if (isa == Isa::V3) return block_v3(P, nl, sp, ws, i0, i1);
+    if (isa == Isa::V4) return block_v4(P, nl, sp, ws, out);
+    if (isa == Isa::V3) return block_v3(P, nl, sp, ws, out);
 #endif
     (void)isa;
-    block_baseline(P, nl, sp, ws, i0, i1);
+    block_baseline(P, nl, sp, ws, out);
 }
 
 }  // namespace fragsph

@@ -12,9 +12,10 @@
 
 namespace fragsph {
 
-/// Pass 1 for the real particles [i0, i1): P.corr, P.L, and the compacted in-support pairs (ws.pair_f,
-/// ws.pair_j, ws.pair_n). ws.grad must hold the records of every particle. Identical results at every isa.
+/// Pass 1 for the real particles [out.i0, out.i1): P.corr, P.L, and their pairs within the support, into
+/// out (ws.pair_off and ws.pair_n say where). ws.grad must hold the records of every particle. Identical
+/// results at every isa.
 void gradient_block(Isa isa, Particles& P, const NeighborList& nl, const SphParams& sp, PassWorkspace& ws,
-                    std::size_t i0, std::size_t i1);
+                    PairBlock& out);
 
 }  // namespace fragsph

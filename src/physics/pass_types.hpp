@@ -5,8 +5,10 @@
  *  way. */
 #pragma once
 
+#include <algorithm>
 #include <array>
 #include <cstdint>
+#include <utility>
 #include <vector>
 
 #include "core/kernel.hpp"
@@ -77,18 +79,41 @@ struct alignas(64) ForceNode {
     double pad[4];
 };
 
+/// The pairs within the support that one thread of pass 1 found for its block [i0, i1) of reals, one
+/// particle after the other (each in list order): kernel factor dW/dr / r [1/m^5] and neighbour index.
+/// Sized by the pairs found, not by the lists, so the skin pairs cost no memory here.
+struct PairBlock {
+    std::vector<double> f;
+    std::vector<std::uint32_t> j;
+    std::size_t i0 = 0, i1 = 0;
+};
+
 /// Scratch of the passes, kept between steps so that nothing is allocated once warm.
 struct PassWorkspace {
     std::vector<GradientNode> grad;
     std::vector<ForceNode> force;
     std::vector<std::array<double, 6>>
         art;  ///< artificial stress R (xx, xy, xz, yy, yz, zz) [m^2/s^2 ... / kg]
-    /// Pass 1 -> pass 2: the pairs of i within the support, compacted to the front of i's list slots
-    /// (list order kept): kernel factor dW/dr / r [1/m^5], neighbour index, and their count.
-    std::vector<double> pair_f;
-    std::vector<std::uint32_t> pair_j;
+    /// Pass 1 -> pass 2: the pairs of each real i within the support, in pair_blocks (one per thread of
+    /// pass 1, in order of i), from pair_off[i] on, pair_n[i] of them. The values do not depend on the
+    /// blocks, so the results do not depend on the thread count.
+    std::vector<PairBlock> pair_blocks;
+    std::vector<std::uint32_t> pair_off;
     std::vector<std::uint32_t> pair_n;
     double h_max = 0.0;  ///< variable h: the largest h of reals and ghosts in the last pass 1 [m]
+
+    /// The block that holds particle i's pairs.
+    const PairBlock& block_of(std::size_t i) const {
+        const auto it = std::upper_bound(pair_blocks.begin(), pair_blocks.end(), i,
+                                         [](std::size_t k, const PairBlock& b) { return k < b.i1; });
+        return *it;
+    }
+    const double* pair_f(std::size_t i) const { return block_of(i).f.data() + pair_off[i]; }
+    const std::uint32_t* pair_j(std::size_t i) const { return block_of(i).j.data() + pair_off[i]; }
+    /// Writable neighbour indices of i's pairs (for diagnostics that rewire them).
+    std::uint32_t* pair_j_mut(std::size_t i) {
+        return const_cast<std::uint32_t*>(std::as_const(*this).pair_j(i));
+    }
 };
 
 }  // namespace fragsph

@@ -11,6 +11,7 @@
 #include <Eigen/Eigenvalues>
 #include <algorithm>
 #include <cmath>
+#include <tuple>
 
 namespace fragsph {
 
@@ -19,8 +20,8 @@ namespace {
 /// Pass 2 for particle i; returns max |mu_ij|. With Hourglass, adds penalty_step times the hourglass
 /// penalty sum to P.hourglass_acc[i] first (SphParams::hourglass).
 template <bool ArtStress, bool Hourglass>
-double force_pair_sum(Particles& P, const NeighborList& nl, const SphParams& sp, const PassWorkspace& ws,
-                      std::size_t i, double penalty_step) {
+double force_pair_sum(Particles& P, const SphParams& sp, const PassWorkspace& ws, std::size_t i,
+                      double penalty_step) {
     const ForceNode* nodes = ws.force.data();
     const ForceNode& me = nodes[i];
     const double h = sp.kernel.h, eta2 = sp.av_eta * sp.av_eta * h * h;
@@ -35,10 +36,11 @@ double force_pair_sum(Particles& P, const NeighborList& nl, const SphParams& sp,
     if constexpr (Hourglass)
         for (int c = 0; c < 9; ++c) Li[c] = P.L.c[c][i];
     const double w_dp_inv = ArtStress ? 1.0 / sp.kernel.w(sp.dp) : 0.0;
-    const std::uint32_t s0 = nl.offset[i], s1 = s0 + ws.pair_n[i];
-    for (std::uint32_t s = s0; s < s1; ++s) {
-        const double f = ws.pair_f[s];
-        const std::uint32_t j = ws.pair_j[s];
+    const double* pf = ws.pair_f(i);
+    const std::uint32_t* pj = ws.pair_j(i);
+    for (std::uint32_t s = 0; s < ws.pair_n[i]; ++s) {
+        const double f = pf[s];
+        const std::uint32_t j = pj[s];
         const ForceNode& nb = nodes[j];
         const double dx = me.x - nb.x, dy = me.y - nb.y, dz = me.z - nb.z;
         const double gx = dx * f, gy = dy * f, gz = dz * f;
@@ -104,21 +106,20 @@ std::array<double, 6> particle_art_stress(const Particles& P, const SphParams& s
 
 /// The pass-2 loop over the reals (inside a parallel region), with or without the hourglass penalty.
 template <bool ArtStress>
-void run_force_pair_sums(Particles& P, const NeighborList& nl, const SphParams& sp, const PassWorkspace& ws,
-                         Field& mu_max, double penalty_step, Isa isa) {
+void run_force_pair_sums(Particles& P, const SphParams& sp, const PassWorkspace& ws, Field& mu_max,
+                         double penalty_step, Isa isa) {
     const std::size_t n = P.n_real;
     if (sp.hourglass > 0.0) {
 #pragma omp for schedule(static)
         for (std::size_t i = 0; i < n; ++i)
-            mu_max[i] = force_pair_sum<ArtStress, true>(P, nl, sp, ws, i, penalty_step);
+            mu_max[i] = force_pair_sum<ArtStress, true>(P, sp, ws, i, penalty_step);
     } else if constexpr (ArtStress) {
 #pragma omp for schedule(static)
-        for (std::size_t i = 0; i < n; ++i)
-            mu_max[i] = force_pair_sum<ArtStress, false>(P, nl, sp, ws, i, 0.0);
+        for (std::size_t i = 0; i < n; ++i) mu_max[i] = force_pair_sum<ArtStress, false>(P, sp, ws, i, 0.0);
     } else {
         // The fragmentation runs: the vectorised kernel, one contiguous block per thread.
         const auto [i0, i1] = thread_block(n);
-        force_block(isa, P, nl, sp, ws, mu_max, i0, i1);
+        force_block(isa, P, sp, ws, mu_max, i0, i1);
     }
 }
 
@@ -141,8 +142,7 @@ void gradient_pass(Particles& P, const NeighborList& nl, const SphParams& sp, Pa
 void gradient_pass(Particles& P, const NeighborList& nl, const SphParams& sp, PassWorkspace& ws, Isa isa) {
     const std::size_t n = P.n_real, nt = P.size();
     size_scratch(ws.grad, nt);
-    size_scratch(ws.pair_f, nl.index.size());
-    size_scratch(ws.pair_j, nl.index.size());
+    size_scratch(ws.pair_off, n);
     size_scratch(ws.pair_n, n);
     if (sp.variable_h)
         ws.h_max = *std::max_element(P.h.begin(), P.h.begin() + static_cast<std::ptrdiff_t>(nt));
@@ -157,18 +157,21 @@ void gradient_pass(Particles& P, const NeighborList& nl, const SphParams& sp, Pa
             const double weight = sp.density_form ? P.mass[j] : P.mass[j] / P.rho[j];
             ws.grad[j] = {P.r.x[j], P.r.y[j], P.r.z[j], P.v.x[j], P.v.y[j], P.v.z[j], weight, aux};
         }
-        const auto [i0, i1] = thread_block(n);  // one contiguous block per thread
-        gradient_block(isa, P, nl, sp, ws, i0, i1);
+#pragma omp single
+        ws.pair_blocks.resize(static_cast<std::size_t>(omp_get_num_threads()));
+        // One contiguous block per thread, and its pairs in a block of their own.
+        PairBlock& out = ws.pair_blocks[static_cast<std::size_t>(omp_get_thread_num())];
+        std::tie(out.i0, out.i1) = thread_block(n);
+        gradient_block(isa, P, nl, sp, ws, out);
     }
 }
 
-void force_pass(Particles& P, const NeighborList& nl, const SphParams& sp, PassWorkspace& ws, Field& mu_max,
-                double penalty_step) {
-    force_pass(P, nl, sp, ws, mu_max, penalty_step, best_isa());
+void force_pass(Particles& P, const SphParams& sp, PassWorkspace& ws, Field& mu_max, double penalty_step) {
+    force_pass(P, sp, ws, mu_max, penalty_step, best_isa());
 }
 
-void force_pass(Particles& P, const NeighborList& nl, const SphParams& sp, PassWorkspace& ws, Field& mu_max,
-                double penalty_step, Isa isa) {
+void force_pass(Particles& P, const SphParams& sp, PassWorkspace& ws, Field& mu_max, double penalty_step,
+                Isa isa) {
     const std::size_t n = P.n_real, nt = P.size();
     size_scratch(ws.force, nt);
     if (sp.art_stress > 0.0) size_scratch(ws.art, nt);
@@ -196,9 +199,9 @@ void force_pass(Particles& P, const NeighborList& nl, const SphParams& sp, PassW
                 ws.art[g] = {R[0], mirror_sign(f, 0, 1) * R[1], mirror_sign(f, 0, 2) * R[2],
                              R[3], mirror_sign(f, 1, 2) * R[4], R[5]};
             }
-            run_force_pair_sums<true>(P, nl, sp, ws, mu_max, penalty_step, isa);
+            run_force_pair_sums<true>(P, sp, ws, mu_max, penalty_step, isa);
         } else {
-            run_force_pair_sums<false>(P, nl, sp, ws, mu_max, penalty_step, isa);
+            run_force_pair_sums<false>(P, sp, ws, mu_max, penalty_step, isa);
         }
     }
 }

@@ -32,7 +32,8 @@ namespace fragsph {
 /// principal values s_k and axes Q: tension only [Pa m^6/kg^2 = m^2/s^2 per kg/m^3].
 Mat3 artificial_stress(const Mat3& sigma, double rho, double epsilon);
 
-/// Pass 1: fills P.corr and P.L of the real particles, and ws.pair_f, at the best instruction-set level of
+/// Pass 1: fills P.corr and P.L of the real particles, and their pairs within the support (ws.pair_blocks,
+/// ws.pair_off, ws.pair_n), at the best instruction-set level of
 /// this CPU (core/isa.hpp). The overload with isa runs a given level (tests: every level gives the same
 /// bits).
 void gradient_pass(Particles& P, const NeighborList& nl, const SphParams& sp, PassWorkspace& ws);
@@ -40,14 +41,14 @@ void gradient_pass(Particles& P, const NeighborList& nl, const SphParams& sp, Pa
 
 /// Pass 2: fills P.acc and adds the viscous heating to P.de of the real particles; mu_max[i] receives
 /// max_j |mu_ij| [m/s] for the viscous time-step limit. Reads P.T, P.cs, P.rho, P.v of reals and ghosts and
-/// ws.pair_f from pass 1 on the same positions. With sp.hourglass > 0 it also adds xi G dt times the
-/// penalty sum to P.hourglass_acc (G the shear modulus, dt the step being taken: penalty_step = xi G dt)
-/// and adds P.hourglass_acc to P.acc; it then reads P.L of the ghosts too (sync_ghosts with the gradient).
-/// Without artificial stress and penalty it runs at the best instruction-set level; the overload with isa
-/// runs a given level (every level gives the same bits).
-void force_pass(Particles& P, const NeighborList& nl, const SphParams& sp, PassWorkspace& ws, Field& mu_max,
+/// the pairs of pass 1 on the same positions (so it needs no neighbour list). With sp.hourglass > 0 it also
+/// adds xi G dt times the penalty sum to P.hourglass_acc (G the shear modulus, dt the step being taken:
+/// penalty_step = xi G dt) and adds P.hourglass_acc to P.acc; it then reads P.L of the ghosts too
+/// (sync_ghosts with the gradient). Without artificial stress and penalty it runs at the best instruction-set
+/// level; the overload with isa runs a given level (every level gives the same bits).
+void force_pass(Particles& P, const SphParams& sp, PassWorkspace& ws, Field& mu_max,
                 double penalty_step = 0.0);
-void force_pass(Particles& P, const NeighborList& nl, const SphParams& sp, PassWorkspace& ws, Field& mu_max,
-                double penalty_step, Isa isa);
+void force_pass(Particles& P, const SphParams& sp, PassWorkspace& ws, Field& mu_max, double penalty_step,
+                Isa isa);
 
 }  // namespace fragsph

@@ -101,7 +101,7 @@ void Propagator::evaluate(double step_dt) {
     {
         auto s = timers_.scope(Phase::ForcePass);
         const double penalty_step = cfg_.sph.hourglass * cfg_.material.shear_modulus() * step_dt;
-        force_pass(P_, nl_, cfg_.sph, ws_, mu_max_, penalty_step);
+        force_pass(P_, cfg_.sph, ws_, mu_max_, penalty_step);
     }
     dt_ = stable_dt();
 }
@@ -278,7 +278,8 @@ MemoryUse Propagator::memory_use() const {
     m.step_start = v0_.heap_bytes() + a0_.heap_bytes() + S0_.heap_bytes() + dS0_.heap_bytes() +
                    heap_bytes(rho0_, e0_, drho0_, de0_, epsp0_, pw_, pw_eps_, h0_, dh0_);
     m.neighbor_lists = nl_.heap_bytes();
-    m.pair_data = heap_bytes(ws_.pair_f, ws_.pair_j, ws_.pair_n);
+    m.pair_data = heap_bytes(ws_.pair_off, ws_.pair_n, ws_.pair_blocks);
+    for (const PairBlock& b : ws_.pair_blocks) m.pair_data += heap_bytes(b.f, b.j);
     m.pass_records = heap_bytes(ws_.grad, ws_.force, ws_.art);
     m.cell_grid = grid_.heap_bytes();
     m.list_guard = guard_.heap_bytes();

@@ -73,6 +73,8 @@ public:
     const Particles& particles() const { return P_; }
     Particles& particles() { return P_; }
     const NeighborList& neighbors() const { return nl_; }
+    /// The passes' scratch: the pairs of the last pass 1 (tests, the memory account).
+    const PassWorkspace& workspace() const { return ws_; }
     const PropagatorConfig& config() const { return cfg_; }
     const Timers& timers() const { return timers_; }
     long list_rebuilds() const { return rebuilds_; }

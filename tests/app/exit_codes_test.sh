@@ -55,7 +55,7 @@ expect 2 "--jobs: Value -1 not in range 0 to 4096" -- "$bin" study "$d/sd/study.
 expect 0 "warning: --threads 5000 is more than the" -- "$bin" run --threads 5000 --set run.max_steps=1 -q --out "$d/o"
 expect 2 "key 'body.inner_radius': 3 cm is not at least one lattice period (0.198 mm) below body.radius = 3.2 mm" -- "$bin" run --set body.shape=ring --out "$d/o"
 # --dry-run resolves and estimates, and writes nothing.
-"$bin" run --dry-run --out "$d/dry" | grep -q "particles       1839" && [ ! -e "$d/dry" ] \
+grep -q "particles       1839" <<< "$("$bin" run --dry-run --out "$d/dry")" && [ ! -e "$d/dry" ] \
   || { echo "FAIL: --dry-run"; fail=1; }
 # A reused output directory keeps nothing of the previous run: VTUs of a first run are gone after a second.
 "$bin" run --set run.max_steps=20 --set output.vtu_every="10 ns" -q --out "$d/re" > /dev/null
@@ -82,10 +82,10 @@ if [ "$rc" = 143 ] && grep -q '"stop_reason": "interrupted"' "$d/int/summary.jso
 else
   echo "FAIL: SIGTERM: exit $rc, $(cat "$d/int.err")"; fail=1
 fi
-"$bin" --version | grep -q "(build 0.1.0+" || { echo "FAIL: --version lacks the build id"; fail=1; }
+grep -q "(build 0.1.0+" <<< "$("$bin" --version)" || { echo "FAIL: --version lacks the build id"; fail=1; }
 "$bin" --help > /dev/null || { echo "FAIL: --help"; fail=1; }
 "$bin" run --help > /dev/null || { echo "FAIL: run --help"; fail=1; }
-"$bin" --version | grep -q fragsph || { echo "FAIL: --version"; fail=1; }
+grep -q fragsph <<< "$("$bin" --version)" || { echo "FAIL: --version"; fail=1; }
 "$bin" deck > "$d/deck.toml" && "$bin" run "$d/deck.toml" --set run.max_steps=2 -q --out "$d/o" > /dev/null \
   || { echo "FAIL: the printed deck does not run"; fail=1; }
 # Study decks: unknown key with its line, a bad run key in [set], an unreadable CSV for fit.

@@ -32,5 +32,5 @@ grep -q "warning: vc_high at N = .* is not resolved (.*res.csv:3)" "$d/warn.txt"
 cmp -s "$d/plain.json" "$d/res.json" || fail "a resolved column alone changes the fit"
 "$bin" fit "$d/res.csv" --exclude-unresolved > "$d/excl.json" 2> /dev/null
 cmp -s "$d/plain.json" "$d/excl.json" && fail "--exclude-unresolved kept the unresolved row"
-"$bin" fit "$table" --format text | grep -q "A' \[km^2/s^2\]" || fail "--format text has no A' column with units"
+grep -q "A' \[km^2/s^2\]" <<< "$("$bin" fit "$table" --format text)" || fail "--format text has no A' column with units"
 echo "unresolved row: warned, and excluded with --exclude-unresolved; --format text"

@@ -38,7 +38,7 @@ struct PenaltySetup {
     /// One pass 1 + pass 2 with penalty_step = step (xi G dt).
     void evaluate(double step) {
         gradient_pass(P, nl, sp, ws);
-        force_pass(P, nl, sp, ws, mu, step);
+        force_pass(P, sp, ws, mu, step);
     }
 };
 }  // namespace

@@ -72,8 +72,8 @@ Particles gradient_pass_at_every_level(Set& s, PassWorkspace& ref_ws) {
         }
         EXPECT_TRUE(same_bits(ws.pair_n, ref_ws.pair_n)) << isa_name(isa);
         for (std::size_t i = 0; i < s.P.n_real; ++i) {
-            for (std::uint32_t k = s.nl.offset[i]; k < s.nl.offset[i] + ws.pair_n[i]; ++k) {
-                EXPECT_TRUE(ws.pair_f[k] == ref_ws.pair_f[k] && ws.pair_j[k] == ref_ws.pair_j[k])
+            for (std::uint32_t k = 0; k < ws.pair_n[i]; ++k) {
+                EXPECT_TRUE(ws.pair_f(i)[k] == ref_ws.pair_f(i)[k] && ws.pair_j(i)[k] == ref_ws.pair_j(i)[k])
                     << isa_name(isa) << " particle " << i;
             }
         }
@@ -104,7 +104,7 @@ std::size_t check_against_plain_pair_loop(const Set& s, const Particles& after, 
         }
         EXPECT_EQ(ws.pair_n[i], inside.size()) << "particle " << i;
         for (std::size_t t = 0; t < inside.size() && t < ws.pair_n[i]; ++t)
-            EXPECT_EQ(ws.pair_j[s.nl.offset[i] + t], inside[t]) << "particle " << i;
+            EXPECT_EQ(ws.pair_j(i)[t], inside[t]) << "particle " << i;
         const Mat3 C = after.corr.get(i);
         if (C != Mat3::Identity()) {
             EXPECT_LT((C.transpose() * B - Mat3::Identity()).norm(), 1e-12) << i;
@@ -126,11 +126,11 @@ void random_stress(Set& s, std::uint64_t seed) {
 std::pair<Particles, Field> force_pass_at_every_level(Set& s, PassWorkspace& ws) {
     Field mu_ref, mu;
     std::fill(s.P.de.begin(), s.P.de.end(), 0.0);
-    force_pass(s.P, s.nl, s.sp, ws, mu_ref, 0.0, Isa::Baseline);
+    force_pass(s.P, s.sp, ws, mu_ref, 0.0, Isa::Baseline);
     const Particles ref = s.P;
     for (Isa isa : supported_isas()) {
         std::fill(s.P.de.begin(), s.P.de.end(), 0.0);
-        force_pass(s.P, s.nl, s.sp, ws, mu, 0.0, isa);
+        force_pass(s.P, s.sp, ws, mu, 0.0, isa);
         EXPECT_TRUE(same_bits(s.P.acc.x, ref.acc.x) && same_bits(s.P.acc.y, ref.acc.y) &&
                     same_bits(s.P.acc.z, ref.acc.z))
             << isa_name(isa);
@@ -217,10 +217,10 @@ TEST(IsaLevels, ForcePassGivesTheSameBitsAtEveryLevelAndThePairLoopValues) {
         Vec3 fs = Vec3::Zero(), fv = Vec3::Zero(), scale = Vec3::Zero();
         double heat = 0.0, mu_max = 0.0;
         const Mat3 Ti = s.P.T.get(i);
-        for (std::uint32_t t = s.nl.offset[i]; t < s.nl.offset[i] + ws.pair_n[i]; ++t) {
-            const std::uint32_t j = ws.pair_j[t];
+        for (std::uint32_t t = 0; t < ws.pair_n[i]; ++t) {
+            const std::uint32_t j = ws.pair_j(i)[t];
             const Vec3 d = s.P.r.get(i) - s.P.r.get(j), dv = s.P.v.get(i) - s.P.v.get(j);
-            const Vec3 g = ws.pair_f[t] * d;
+            const Vec3 g = ws.pair_f(i)[t] * d;
             const Vec3 term = s.P.mass[j] / s.P.rho[j] * (Ti + s.P.T.get(j)) * g;
             fs += term, scale += term.cwiseAbs();
             if (dv.dot(d) < 0.0) {

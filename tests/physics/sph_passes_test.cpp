@@ -71,7 +71,7 @@ TEST(ForcePass, UniformStressGivesNoInteriorForce) {
         s.P.de[i] = 0.0;
     }
     Field mu;
-    force_pass(s.P, s.nl, s.sp, s.ws, mu);
+    force_pass(s.P, s.sp, s.ws, mu);
     Vec3 c = Vec3::Zero();
     for (std::size_t i = 0; i < s.P.n_real; ++i) c += s.P.r.get(i);
     c /= static_cast<double>(s.P.n_real);

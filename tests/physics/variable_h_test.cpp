@@ -71,7 +71,7 @@ TEST_P(VariableHMomentum, PairForcesSumToZero) {
         P.de[i] = 0.0;
     }
     Field mu;
-    force_pass(P, nl, sp, ws, mu);
+    force_pass(P, sp, ws, mu);
     Vec3 total = Vec3::Zero();
     for (std::size_t i = 0; i < n; ++i) {
         total += P.mass[i] * P.acc.get(i);

@@ -42,8 +42,13 @@ TEST(MemoryUse, PropagatorPartsHaveTheSizesOfTheirArrays) {
     const NeighborList& nl = prop.neighbors();
     const std::size_t pairs = nl.index.size(), n = P.n_real, nt = P.size();
     ASSERT_GT(P.n_ghost(), 0u);  // the default deck's planes give ghosts: they must be counted too
-    // Pass 1 -> 2 keeps, per listed pair, a kernel factor (8 B) and an index (4 B), and a count per real.
-    EXPECT_EQ(m.pair_data, 12 * pairs + 4 * n);
+    // Pass 1 -> 2 keeps, per pair within the support, a kernel factor (8 B) and an index (4 B), and an
+    // offset and a count per real: less than a factor and an index per listed pair (the skin pairs).
+    std::size_t inside = 0;
+    for (std::size_t i = 0; i < n; ++i) inside += prop.workspace().pair_n[i];
+    EXPECT_GE(m.pair_data, 12 * inside + 8 * n);
+    EXPECT_LT(m.pair_data, 12 * pairs + 8 * n);
+    EXPECT_LT(inside, pairs);
     // The packed records: 64 B (pass 1) and 192 B (pass 2) for every real and ghost.
     EXPECT_EQ(m.pass_records, (64 + 192) * nt);
     // The lists: offsets and indices at least (threads 1.. add their build buffers).

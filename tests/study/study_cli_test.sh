@@ -15,7 +15,7 @@ deck() {  # deck NAME [extra study keys]: the tiny study writing into $d/NAME
 }
 deck serial; deck jobs; deck mpi; deck killed; deck plan; deck older
 # --plan validates and prints the plan, runs nothing, writes nothing; on a finished store it counts it.
-"$bin" study "$d/plan/tiny.toml" --plan | grep -q "round 1: .* runs, 0 of them already in"
+grep -q "round 1: .* runs, 0 of them already in" <<< "$("$bin" study "$d/plan/tiny.toml" --plan)"
 [ ! -e "$d/plan/out" ]
 # Serial means one run at a time: the study's default is cores / threads concurrent runs.
 "$bin" study "$d/serial/tiny.toml" --jobs 1 > /dev/null 2> "$d/serial.err"

@@ -14,5 +14,6 @@ n=$(/usr/bin/python3 -c "import json,sys; print(json.load(open(sys.argv[1]))['N'
 [ "$(stat -c %s "$d/var/final_h.bin")" -eq $((8 * n)) ] || { echo "final_h.bin is not 8 N bytes" >&2; exit 1; }
 [ ! -e "$d/fixed/final_h.bin" ] || { echo "a fixed-h run wrote final_h.bin" >&2; exit 1; }
 out=$(/usr/bin/python3 "$here/../../tools/support_link.py" "$d/var")
-echo "$out" | grep -q "link 2.0 h_ij: M2/M1" || { echo "$out" >&2; exit 1; }
-echo "$out" | head -1
+# Here-strings, not pipes: with pipefail, `echo | grep -q` fails when grep exits before echo has written.
+grep -q "link 2.0 h_ij: M2/M1" <<< "$out" || { echo "$out" >&2; exit 1; }
+head -1 <<< "$out"
