@@ -100,7 +100,7 @@ void print_census(const RunResult& r, const RunConfig& cfg, const std::string& d
 void remove_previous_run(const std::string& dir) {
     namespace fs = std::filesystem;
     for (const char* f : {"summary.json", "census.csv", "fragments.csv", "final_state.bin", "final_h.bin",
-                          "resolved.toml", "particles.pvd", "checkpoint.bin"})
+                          "final_failed.bin", "resolved.toml", "particles.pvd", "checkpoint.bin"})
         fs::remove(fs::path(dir) / f);
     for (const auto& e : fs::directory_iterator(dir)) {
         const std::string name = e.path().filename().string();

@@ -212,7 +212,8 @@ const std::vector<KeySpec> kSchema = {
      "ParaView snapshot interval (0: none)", TO(vtu_every)},
     {"output", "final_state", K::Boolean, Dim::None, "false", -inf, inf, false, false, "",
      "write final_state.bin (x, y, z of every particle, float64) for re-clustering with other link lengths, "
-     "and with a variable h final_h.bin (each particle's h, float64)",
+     "final_failed.bin (each particle's spall flag, one byte), and with a variable h final_h.bin (each "
+     "particle's h, float64)",
      TO(final_state)},
     {"output", "progress", K::Boolean, Dim::None, "true", -inf, inf, false, false, "",
      "progress lines on stderr", TO(progress)},

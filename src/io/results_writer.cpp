@@ -85,6 +85,10 @@ void write_results(const std::string& dir, const RunResult& r, const RunConfig& 
         // With a variable h, each particle's h beside its position: a clustering tied to the support
         // (link h_i + h_j = 2 h_ij) needs it.
         if (!r.final_h.empty()) write_doubles(dir + "/final_h.bin", r.final_h);
+        // The spall flags (one byte each): fragment rules that cut the links of failed particles need them.
+        write_atomic(
+            dir + "/final_failed.bin",
+            std::string_view(reinterpret_cast<const char*>(r.final_failed.data()), r.final_failed.size()));
     }
     // Last: its presence marks a finished run (the study's result store relies on it).
     write_atomic(dir + "/summary.json", summary_json(r, cfg).dump(2) + "\n");

@@ -139,6 +139,7 @@ RunResult run_from(const RunConfig& cfg, Propagator& prop, LoopState ls, Fragmen
         res.final_positions[3 * i] = P.r.x[i], res.final_positions[3 * i + 1] = P.r.y[i],
                                 res.final_positions[3 * i + 2] = P.r.z[i];
     if (!P.h.empty()) res.final_h.assign(P.h.begin(), P.h.begin() + static_cast<std::ptrdiff_t>(P.n_real));
+    res.final_failed.assign(P.failed.begin(), P.failed.begin() + static_cast<std::ptrdiff_t>(P.n_real));
     res.timers = prop.timers();
     res.memory = prop.memory_use();
     res.wall_seconds = std::chrono::duration<double>(clock::now() - wall0).count();

@@ -30,9 +30,10 @@ struct RunResult {
     long list_rebuilds = 0;      ///< neighbour-list builds (Propagator::list_rebuilds)
     /// Variable h: min, mean and max of h / initial h over the reals at the end; empty with a fixed h.
     std::vector<double> h_ratio;
-    std::vector<double> final_positions;  ///< x, y, z of every particle at the end [m]
-    std::vector<double> final_h;          ///< variable h only: every particle's smoothing length [m]
-    double particle_mass = 0.0;           ///< [kg] (lattice bodies: all equal)
+    std::vector<double> final_positions;     ///< x, y, z of every particle at the end [m]
+    std::vector<double> final_h;             ///< variable h only: every particle's smoothing length [m]
+    std::vector<std::uint8_t> final_failed;  ///< every particle's spall flag at the end (1: failed)
+    double particle_mass = 0.0;              ///< [kg] (lattice bodies: all equal)
     Timers timers;
     MemoryUse memory;  ///< heap bytes in use by the propagator at the end
 };
