@@ -14,15 +14,13 @@ Reports M2/M1 / m_tot (largest excluded) and the largest fraction per run, then 
 its argmax per regime.
 """
 import argparse
-import json
 import os
-import re
 import statistics
 import sys
 
 import numpy as np
 
-from support_link import census, close_pairs, components
+from support_link import census, check_own_link, close_pairs, components, load_run
 
 RULES = {
     "plain": lambda fi, fj: True,
@@ -38,8 +36,7 @@ def main():
     a = ap.parse_args()
     by_v = {}
     for d in a.runs:
-        s = json.load(open(os.path.join(d, "summary.json")))
-        x = np.fromfile(os.path.join(d, "final_state.bin"), dtype=np.float64).reshape(-1, 3)
+        s, x, regime = load_run(d)
         failed = np.fromfile(os.path.join(d, "final_failed.bin"), dtype=np.uint8).astype(bool)
         if len(failed) != len(x):
             sys.exit(f"{d}: final_failed.bin holds {len(failed)} flags for {len(x)} particles")
@@ -47,10 +44,8 @@ def main():
         res = {}
         for name, keep in RULES.items():
             res[name] = census(components(len(x), [(i, j) for i, j in pairs if keep(failed[i], failed[j])]))
-        if a.fixed == 1.5 and abs(res["plain"][0] - s["m2_over_m1"]) > 1e-12 * max(1.0, s["m2_over_m1"]):
-            sys.exit(f"{d}: the plain link gives M2/M1 {res['plain'][0]!r}, the run {s['m2_over_m1']!r}")
-        m = re.search(r"_(high|low)_", os.path.basename(os.path.normpath(d)))
-        by_v.setdefault((m.group(1) if m else "", s["impact_velocity"]), []).append(res)
+        check_own_link(d, s, res["plain"][0], a.fixed)
+        by_v.setdefault((regime, s["impact_velocity"]), []).append(res)
         print(f"{os.path.basename(os.path.normpath(d))}: failed {failed.mean():.3f} | "
               + " | ".join(f"{n}: M2/M1 {r[0]:.5f} largest {r[1]:.4f}" for n, r in res.items()))
     print("\nregime  V [m/s]  members  " + "  ".join(f"M_avr {n:6s}  largest {n:6s}" for n in RULES))

@@ -62,6 +62,21 @@ def census(labels):
     return m2m1, sizes[0] / n
 
 
+def load_run(d):
+    """A run's summary.json, its final positions (N x 3) and its regime (high, low) from the directory name."""
+    s = json.load(open(os.path.join(d, "summary.json")))
+    x = np.fromfile(os.path.join(d, "final_state.bin"), dtype=np.float64).reshape(-1, 3)
+    m = re.search(r"_(high|low)_", os.path.basename(os.path.normpath(d)))
+    return s, x, m.group(1) if m else ""
+
+
+def check_own_link(d, s, m2m1, link):
+    """Exits unless the clustering at the runs' own link (1.5 a) gave the run's own M2/M1, so that another
+    rule differs from the run's census only in its links."""
+    if link == 1.5 and abs(m2m1 - s["m2_over_m1"]) > 1e-12 * max(1.0, s["m2_over_m1"]):
+        sys.exit(f"{d}: the link {link} a gives M2/M1 {m2m1!r}, the run {s['m2_over_m1']!r}")
+
+
 def main():
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("runs", nargs="+")
@@ -70,18 +85,13 @@ def main():
     a = ap.parse_args()
     by_v = {}
     for d in a.runs:
-        s = json.load(open(os.path.join(d, "summary.json")))
-        x = np.fromfile(os.path.join(d, "final_state.bin"), dtype=np.float64).reshape(-1, 3)
+        s, x, regime = load_run(d)
         h = np.fromfile(os.path.join(d, "final_h.bin"), dtype=np.float64)
         lat = s["lattice"]
         fixed = census(components(len(x), close_pairs(x, lambda i, j: a.fixed * lat)))
-        if a.fixed == 1.5 and abs(fixed[0] - s["m2_over_m1"]) > 1e-12 * max(1.0, s["m2_over_m1"]):
-            sys.exit(f"{d}: the fixed link gives M2/M1 {fixed[0]!r}, the run {s['m2_over_m1']!r}")
+        check_own_link(d, s, fixed[0], a.fixed)
         sup = census(components(len(x), close_pairs(x, lambda i, j: 0.5 * a.k * (h[i] + h[j]))))
-        v = s["impact_velocity"]
-        m = re.search(r"_(high|low)_", os.path.basename(os.path.normpath(d)))
-        key = (m.group(1) if m else "", v)
-        by_v.setdefault(key, []).append((fixed, sup))
+        by_v.setdefault((regime, s["impact_velocity"]), []).append((fixed, sup))
         print(f"{os.path.basename(os.path.normpath(d))}: link {a.fixed} a: M2/M1 {fixed[0]:.5f} largest "
               f"{fixed[1]:.4f} | link {a.k} h_ij: M2/M1 {sup[0]:.5f} largest {sup[1]:.4f} | h/h0 "
               f"{h.min() / (1.2 * lat):.2f}-{h.max() / (1.2 * lat):.2f}")

@@ -71,9 +71,10 @@ nlohmann::json summary_json(const RunResult& r, const RunConfig& cfg) {
 }
 
 namespace {
-/// The values as raw float64 (native byte order), written atomically.
-void write_doubles(const std::string& path, const std::vector<double>& v) {
-    write_atomic(path, std::string_view(reinterpret_cast<const char*>(v.data()), v.size() * sizeof(double)));
+/// The values as raw bytes (native byte order: float64, or one byte a flag), written atomically.
+template <class T>
+void write_raw(const std::string& path, const std::vector<T>& v) {
+    write_atomic(path, std::string_view(reinterpret_cast<const char*>(v.data()), v.size() * sizeof(T)));
 }
 }  // namespace
 
@@ -81,14 +82,12 @@ void write_results(const std::string& dir, const RunResult& r, const RunConfig& 
     write_atomic(dir + "/census.csv", census_csv(r.history));
     write_atomic(dir + "/fragments.csv", fragments_csv(r.catalog));
     if (cfg.final_state) {
-        write_doubles(dir + "/final_state.bin", r.final_positions);
+        write_raw(dir + "/final_state.bin", r.final_positions);
         // With a variable h, each particle's h beside its position: a clustering tied to the support
         // (link h_i + h_j = 2 h_ij) needs it.
-        if (!r.final_h.empty()) write_doubles(dir + "/final_h.bin", r.final_h);
+        if (!r.final_h.empty()) write_raw(dir + "/final_h.bin", r.final_h);
         // The spall flags (one byte each): fragment rules that cut the links of failed particles need them.
-        write_atomic(
-            dir + "/final_failed.bin",
-            std::string_view(reinterpret_cast<const char*>(r.final_failed.data()), r.final_failed.size()));
+        write_raw(dir + "/final_failed.bin", r.final_failed);
     }
     // Last: its presence marks a finished run (the study's result store relies on it).
     write_atomic(dir + "/summary.json", summary_json(r, cfg).dump(2) + "\n");

@@ -1,14 +1,14 @@
 /** @file
- *  @brief Pass 2 in two stages per particle, as pass 1 (gradient_pairs.cpp). Stage 1 reads the neighbours'
- *  records (scalar loads, or whole records transposed at the AVX2 and AVX-512 levels), sums the stress force
- *  in list order and writes what the viscosity needs to a contiguous scratch; then one loop in 8 fixed lanes
- * (pair_lanes.hpp) evaluates the viscosity and its heating. The viscosity is evaluated for every pair and
- * kept for approaching ones (v_ij . r_ij < 0) by a select, so the loop has no branch.
+ *  @brief Pass 2 in two stages per particle, as pass 1 (gradient_pairs.cpp). Stage 1 reads the
+ *  neighbours' records (scalar loads, or whole records transposed at the AVX2 and AVX-512 levels), sums the
+ *  stress force in list order and writes what the viscosity needs to a contiguous scratch; then one loop in
+ *  8 fixed lanes (pair_lanes.hpp) evaluates the viscosity and its heating. The viscosity is evaluated for
+ *  every pair and kept for approaching ones (v_ij . r_ij < 0) by a select, so the loop has no branch.
  *
- *  Stage 1 binds the pass (its arithmetic more than its loads: bench BM_ForcePassCachedRecords), so it does
- *  as little as it can: the stress force sum_j V_j (T_i + T_j) g_ij is summed as T_i sum_j V_j g_ij + sum_j
- * V_j T_j g_ij (9 adds per pair fewer), and the differences go to the scratch raw, for the lanes to form v_ij
- * . r_ij, r_ij^2 and v_ij . g_ij. */
+ *  Stage 1 binds the pass (its arithmetic more than its loads: bench BM_ForcePassCachedRecords), so it
+ *  does as little as it can: the stress force sum_j V_j (T_i + T_j) g_ij is summed as
+ *  T_i sum_j V_j g_ij + sum_j V_j T_j g_ij (9 adds per pair fewer), and the differences go to the scratch
+ *  raw, for the lanes to form v_ij . r_ij, r_ij^2 and v_ij . g_ij. */
 #include "physics/force_pairs.hpp"
 
 #include "physics/gather_avx2.hpp"
@@ -35,9 +35,7 @@ template <int Level, bool VarH>
     const ForceNode& me = nodes[i];
     const double h = sp.kernel.h, eta2 = sp.av_eta * sp.av_eta * h * h;
     const double alpha = sp.av_alpha, beta = sp.av_beta;
-    const std::uint32_t m = ws.pair_n[i];
-    const double* pf = ws.pair_f(i);
-    const std::uint32_t* pj = ws.pair_j(i);
+    const auto [pf, pj, m] = ws.pairs(i);
     const std::size_t cap = m + lanes::kLanes;
     if (scratch.size() < kFields * cap) scratch.resize(kFields * cap);
     double* col[kFields];

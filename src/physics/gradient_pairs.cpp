@@ -20,9 +20,6 @@ namespace {
 constexpr int kSums = 15;    // B (symmetric, 6) and A (9)
 constexpr int kFields = 11;  // scratch arrays per pair
 
-/// Level 4 (AVX-512): stage 1 by whole records and a compress (gather_avx512.hpp); level 3 (AVX2): by
-/// records in halves and a permutation table (gather_avx2.hpp); 0: the scalar loop. VarH: each pair at its
-/// mean smoothing length (SphParams::variable_h), gathered after stage 1 from P.h.
 /// Per-thread scratch of one particle: the columns, and the gathered neighbour indices.
 struct Scratch {
     std::vector<double> cols;
@@ -45,6 +42,9 @@ void reserve_fresh(std::vector<T>& v, std::size_t n) {
     v.reserve(2 * n);
 }
 
+/// Level 4 (AVX-512): stage 1 by whole records and a compress (gather_avx512.hpp); level 3 (AVX2): by
+/// records in halves and a permutation table (gather_avx2.hpp); 0: the scalar loop. VarH: each pair at its
+/// mean smoothing length (SphParams::variable_h), gathered after stage 1 from P.h.
 template <bool Contact, KernelKind K, int Level, bool VarH>
 [[gnu::always_inline]] inline void gradient_particle(Particles& P, const NeighborList& nl,
                                                      const SphParams& sp, PassWorkspace& ws, std::size_t i,

@@ -8,7 +8,6 @@
 #include <algorithm>
 #include <array>
 #include <cstdint>
-#include <utility>
 #include <vector>
 
 #include "core/kernel.hpp"
@@ -88,6 +87,13 @@ struct PairBlock {
     std::size_t i0 = 0, i1 = 0;
 };
 
+/// One particle's pairs from pass 1: n kernel factors f and neighbour indices j.
+struct PairSpan {
+    const double* f;
+    const std::uint32_t* j;
+    std::uint32_t n;
+};
+
 /// Scratch of the passes, kept between steps so that nothing is allocated once warm.
 struct PassWorkspace {
     std::vector<GradientNode> grad;
@@ -102,18 +108,14 @@ struct PassWorkspace {
     std::vector<std::uint32_t> pair_n;
     double h_max = 0.0;  ///< variable h: the largest h of reals and ghosts in the last pass 1 [m]
 
-    /// The block that holds particle i's pairs.
-    const PairBlock& block_of(std::size_t i) const {
-        const auto it = std::upper_bound(pair_blocks.begin(), pair_blocks.end(), i,
-                                         [](std::size_t k, const PairBlock& b) { return k < b.i1; });
-        return *it;
+    /// Particle i's pairs, found in the block that holds them.
+    PairSpan pairs(std::size_t i) const {
+        const auto b = std::upper_bound(pair_blocks.begin(), pair_blocks.end(), i,
+                                        [](std::size_t k, const PairBlock& blk) { return k < blk.i1; });
+        return {b->f.data() + pair_off[i], b->j.data() + pair_off[i], pair_n[i]};
     }
-    const double* pair_f(std::size_t i) const { return block_of(i).f.data() + pair_off[i]; }
-    const std::uint32_t* pair_j(std::size_t i) const { return block_of(i).j.data() + pair_off[i]; }
     /// Writable neighbour indices of i's pairs (for diagnostics that rewire them).
-    std::uint32_t* pair_j_mut(std::size_t i) {
-        return const_cast<std::uint32_t*>(std::as_const(*this).pair_j(i));
-    }
+    std::uint32_t* pair_j_mut(std::size_t i) { return const_cast<std::uint32_t*>(pairs(i).j); }
 };
 
 }  // namespace fragsph

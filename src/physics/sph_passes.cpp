@@ -36,9 +36,8 @@ double force_pair_sum(Particles& P, const SphParams& sp, const PassWorkspace& ws
     if constexpr (Hourglass)
         for (int c = 0; c < 9; ++c) Li[c] = P.L.c[c][i];
     const double w_dp_inv = ArtStress ? 1.0 / sp.kernel.w(sp.dp) : 0.0;
-    const double* pf = ws.pair_f(i);
-    const std::uint32_t* pj = ws.pair_j(i);
-    for (std::uint32_t s = 0; s < ws.pair_n[i]; ++s) {
+    const auto [pf, pj, n_pairs] = ws.pairs(i);
+    for (std::uint32_t s = 0; s < n_pairs; ++s) {
         const double f = pf[s];
         const std::uint32_t j = pj[s];
         const ForceNode& nb = nodes[j];

@@ -72,8 +72,9 @@ Particles gradient_pass_at_every_level(Set& s, PassWorkspace& ref_ws) {
         }
         EXPECT_TRUE(same_bits(ws.pair_n, ref_ws.pair_n)) << isa_name(isa);
         for (std::size_t i = 0; i < s.P.n_real; ++i) {
-            for (std::uint32_t k = 0; k < ws.pair_n[i]; ++k) {
-                EXPECT_TRUE(ws.pair_f(i)[k] == ref_ws.pair_f(i)[k] && ws.pair_j(i)[k] == ref_ws.pair_j(i)[k])
+            const PairSpan got = ws.pairs(i), want = ref_ws.pairs(i);
+            for (std::uint32_t k = 0; k < got.n; ++k) {
+                EXPECT_TRUE(got.f[k] == want.f[k] && got.j[k] == want.j[k])
                     << isa_name(isa) << " particle " << i;
             }
         }
@@ -104,7 +105,7 @@ std::size_t check_against_plain_pair_loop(const Set& s, const Particles& after, 
         }
         EXPECT_EQ(ws.pair_n[i], inside.size()) << "particle " << i;
         for (std::size_t t = 0; t < inside.size() && t < ws.pair_n[i]; ++t)
-            EXPECT_EQ(ws.pair_j(i)[t], inside[t]) << "particle " << i;
+            EXPECT_EQ(ws.pairs(i).j[t], inside[t]) << "particle " << i;
         const Mat3 C = after.corr.get(i);
         if (C != Mat3::Identity()) {
             EXPECT_LT((C.transpose() * B - Mat3::Identity()).norm(), 1e-12) << i;
@@ -217,10 +218,11 @@ TEST(IsaLevels, ForcePassGivesTheSameBitsAtEveryLevelAndThePairLoopValues) {
         Vec3 fs = Vec3::Zero(), fv = Vec3::Zero(), scale = Vec3::Zero();
         double heat = 0.0, mu_max = 0.0;
         const Mat3 Ti = s.P.T.get(i);
-        for (std::uint32_t t = 0; t < ws.pair_n[i]; ++t) {
-            const std::uint32_t j = ws.pair_j(i)[t];
+        const PairSpan pr = ws.pairs(i);
+        for (std::uint32_t t = 0; t < pr.n; ++t) {
+            const std::uint32_t j = pr.j[t];
             const Vec3 d = s.P.r.get(i) - s.P.r.get(j), dv = s.P.v.get(i) - s.P.v.get(j);
-            const Vec3 g = ws.pair_f(i)[t] * d;
+            const Vec3 g = pr.f[t] * d;
             const Vec3 term = s.P.mass[j] / s.P.rho[j] * (Ti + s.P.T.get(j)) * g;
             fs += term, scale += term.cwiseAbs();
             if (dv.dot(d) < 0.0) {
