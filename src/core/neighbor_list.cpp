@@ -16,9 +16,21 @@ void NeighborList::build(const Particles& P, const CellGrid& grid, double radius
 }
 
 void NeighborList::build(const Particles& P, const CellGrid& grid, double radius, Isa isa) {
+    build(P, grid, radius, nullptr, isa);
+}
+
+void NeighborList::build(const Particles& P, const CellGrid& grid, std::span<const double> radius) {
+    build(P, grid, radius, best_isa());
+}
+
+void NeighborList::build(const Particles& P, const CellGrid& grid, std::span<const double> radius, Isa isa) {
+    build(P, grid, 0.0, radius.data(), isa);
+}
+
+void NeighborList::build(const Particles& P, const CellGrid& grid, double radius, const double* own,
+                         Isa isa) {
     (void)isa;  // without FRAGSPH_ISA_LEVELS there is only the scalar scan
     const std::size_t n = P.n_real;
-    const double r2max = radius * radius;
     offset.resize(n + 1);
     offset[0] = 0;
     // One candidate scan: each thread lists its contiguous block of particles into a buffer, then copies
@@ -40,6 +52,7 @@ void NeighborList::build(const Particles& P, const CellGrid& grid, double radius
             // this seldom zero-fills more than a few entries.
             if (buf.size() < room) buf.resize(room + room / 8);
             std::uint32_t* out = buf.data() + used;
+            const double r2max = own ? own[i] * own[i] : radius * radius;
 #if FRAGSPH_ISA_LEVELS
             const std::uint32_t m = isa == Isa::V4   ? grid.append_within_v4(id, r2max, out)
                                     : isa == Isa::V3 ? grid.append_within_v3(id, r2max, out)

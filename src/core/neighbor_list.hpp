@@ -5,6 +5,7 @@
 #pragma once
 
 #include <cstdint>
+#include <span>
 #include <vector>
 
 #include "core/cell_grid.hpp"
@@ -22,6 +23,10 @@ struct NeighborList {
     /// (every level gives the same lists).
     void build(const Particles& P, const CellGrid& grid, double radius);
     void build(const Particles& P, const CellGrid& grid, double radius, Isa isa);
+    /// The same with a radius of each real's own, radius[i] <= the grid's cell size (variable h: a pair
+    /// needs h_i + h_j, so i lists to h_i + max h plus the skin, not to twice the largest h).
+    void build(const Particles& P, const CellGrid& grid, std::span<const double> radius);
+    void build(const Particles& P, const CellGrid& grid, std::span<const double> radius, Isa isa);
 
     std::size_t count(std::size_t i) const { return offset[i + 1] - offset[i]; }
     double mean_count() const;
@@ -29,6 +34,8 @@ struct NeighborList {
     std::size_t heap_bytes() const;
 
 private:
+    /// own: radius of each real, or empty for `radius` for all.
+    void build(const Particles& P, const CellGrid& grid, double radius, const double* own, Isa isa);
     std::vector<std::vector<std::uint32_t>> scratch_;  // lists of threads 1.. in the last build
 };
 

@@ -21,8 +21,16 @@ std::uint64_t pack(std::int64_t x, std::int64_t y, std::int64_t z) {
 }
 }  // namespace
 
+void ListGuard::reset(const Particles& P, const std::vector<SymmetryPlane>& planes, double reach,
+                      std::span<const double> own) {
+    reset(P, planes, reach);
+    own_.assign(own.begin(), own.end());
+    slack_.resize(mx_.size());
+}
+
 void ListGuard::reset(const Particles& P, const std::vector<SymmetryPlane>& planes, double reach) {
     reach_ = reach;
+    own_.clear();
     const std::size_t n = P.n_real, nt = P.size();
     x0_.assign(P.r.x.begin(), P.r.x.begin() + static_cast<std::ptrdiff_t>(n));
     y0_.assign(P.r.y.begin(), P.r.y.begin() + static_cast<std::ptrdiff_t>(n));
@@ -140,6 +148,12 @@ bool ListGuard::stale(const Particles& P, const std::vector<SymmetryPlane>& plan
         }
         spread_[c] = std::sqrt(r2);
         spread_max = std::max(spread_max, spread_[c]);
+        if (!own_.empty()) {  // ghosts list nothing: only the reals' radii bound what is missing
+            double s = std::numeric_limits<double>::infinity();
+            for (std::uint32_t k = lo; k < hi; ++k)
+                if (const std::uint32_t p = members_[k]; p < n) s = std::min(s, own_[p] - P.h[p]);
+            slack_[c] = s;
+        }
     }
     // Pairs within a cell and between cells up to two apart.
     double excess = -reach_;  // largest shortfall of a bound below the support; >= 0 means stale
@@ -150,14 +164,20 @@ bool ListGuard::stale(const Particles& P, const std::vector<SymmetryPlane>& plan
                                                                          : lo_x, lo_y, lo_z) \
     schedule(static)
     for (std::size_t c = 0; c < nc; ++c) {
-        excess = std::max(excess, support - (reach_ - 2.0 * spread_[c]));
+        if (own_.empty())
+            excess = std::max(excess, support - (reach_ - 2.0 * spread_[c]));
+        else
+            excess = std::max(excess, 0.5 * support - (slack_[c] - 2.0 * spread_[c]));
         lo_x = std::min(lo_x, mx_[c]), lo_y = std::min(lo_y, my_[c]), lo_z = std::min(lo_z, mz_[c]);
         hi_x = std::max(hi_x, mx_[c]), hi_y = std::max(hi_y, my_[c]), hi_z = std::max(hi_z, mz_[c]);
         for (std::uint32_t k = pair_start_[c]; k < pair_start_[c + 1]; ++k) {
             const std::uint32_t o = near_[k];
             const double ex = mx_[c] - mx_[o], ey = my_[c] - my_[o], ez = mz_[c] - mz_[o];
             const double closing = spread_[c] + spread_[o] + std::sqrt(ex * ex + ey * ey + ez * ez);
-            excess = std::max(excess, support - (reach_ - closing));  // two apart: the gap is reach too
+            if (own_.empty())
+                excess = std::max(excess, support - (reach_ - closing));  // two apart: the gap is reach too
+            else  // i in c misses j in c' (or the reverse) only if |r_ij| was >= R_i (>= R_j)
+                excess = std::max(excess, 0.5 * support - (std::min(slack_[c], slack_[o]) - closing));
         }
     }
     if (excess >= 0.0) return true;
@@ -168,8 +188,8 @@ bool ListGuard::stale(const Particles& P, const std::vector<SymmetryPlane>& plan
 }
 
 std::size_t ListGuard::heap_bytes() const {
-    return fragsph::heap_bytes(x0_, y0_, z0_, plane_mask_, cell_start_, members_, pair_start_, near_, mx_,
-                               my_, mz_, spread_);
+    return fragsph::heap_bytes(x0_, y0_, z0_, plane_mask_, cell_start_, members_, pair_start_, near_, own_,
+                               mx_, my_, mz_, spread_, slack_);
 }
 
 }  // namespace fragsph

@@ -11,12 +11,18 @@
  * points of their own (displaced as the mirror of their source); a particle that had no ghost for a plane at
  * the build and now comes within the support of it needs one, so that also forces a rebuild.
  *
+ *  With variable h the lists may be built to a radius of each real's own, R_i >= h_i + max h (plus the
+ *  skin): a pair then needs |r_ij| < h_i + h_j now, and an unlisted one was at least max(R_i, gap) apart,
+ *  so the bound above holds with the support replaced by max h(t) and the reach by the least R_i - h_i(t)
+ *  of the reals in the two cells.
+ *
  *  Compared with one global bound on the displacement relative to the mean motion, this keeps the lists
  *  while a body is compressed against a plane (its ghosts approach its far side at twice the speed, but
  *  nowhere near it) and while fragments fly apart, and rebuilds only where neighbours really close in. */
 #pragma once
 
 #include <cstdint>
+#include <span>
 #include <vector>
 
 #include "core/particles.hpp"
@@ -29,8 +35,13 @@ public:
     /// Records the build state: positions of reals, the cell of every point (reals and ghosts), the
     /// neighbouring cells up to two apart, and which planes each real had a ghost for.
     void reset(const Particles& P, const std::vector<SymmetryPlane>& planes, double reach);
+    /// The same for lists built to a radius of each real's own (own[i] <= reach, the cell size), with
+    /// the pair support h_i + h_j of variable h.
+    void reset(const Particles& P, const std::vector<SymmetryPlane>& planes, double reach,
+               std::span<const double> own);
 
-    /// True once some pair may have come within `support` without being listed.
+    /// True once some pair may have come within `support` without being listed; with radii of the reals'
+    /// own, within h_i + h_j (P.h), where `support` is twice the largest h now.
     bool stale(const Particles& P, const std::vector<SymmetryPlane>& planes, double support) const;
 
     std::size_t heap_bytes() const;
@@ -43,8 +54,10 @@ private:
     std::vector<std::uint32_t> members_;     // point indices grouped by cell
     std::vector<std::uint32_t> pair_start_;  // cells near c (c' > c): near_[pair_start_[c] ..)
     std::vector<std::uint32_t> near_;        // neighbouring cell index
+    std::vector<double> own_;                // each real's list radius, or empty: reach for all
     // Scratch of stale(): per cell mean displacement and spread.
     mutable std::vector<double> mx_, my_, mz_, spread_;
+    mutable std::vector<double> slack_;  // with own radii: least R_i - h_i(t) of the cell's reals
 };
 
 }  // namespace fragsph

@@ -76,8 +76,19 @@ void Propagator::rebuild_lists() {
     }
     auto s = timers_.scope(Phase::Neighbors);
     grid_.build(P_.r.x, P_.r.y, P_.r.z, reach);
-    nl_.build(P_, grid_, reach);
-    guard_.reset(P_, cfg_.planes, reach);
+    if (!cfg_.sph.variable_h) {
+        nl_.build(P_, grid_, reach);
+        guard_.reset(P_, cfg_.planes, reach);
+    } else {
+        // A pair needs h_i + h_j: i lists to (h_i + max h)(1 + skin), not to the reach 2 max h (1 + skin),
+        // which one grown h would impose on every list (up to twice the pairs).
+        const std::size_t n = P_.n_real;
+        const double hmax = 0.5 * support(), grow = 1.0 + cfg_.sph.skin;
+        std::vector<double> own(n);
+        for (std::size_t i = 0; i < n; ++i) own[i] = std::min(reach, grow * (P_.h[i] + hmax));
+        nl_.build(P_, grid_, own);
+        guard_.reset(P_, cfg_.planes, reach, own);
+    }
     built_ = true;
     ++rebuilds_;
 }

@@ -41,12 +41,16 @@ void build(Particles& P, const std::vector<SymmetryPlane>& planes, Built& b) {
 }
 
 /// Number of real-real and real-ghost pairs within the support that the lists miss, counting also the
-/// ghosts a fresh build would create.
-std::size_t missed_pairs(const Particles& P, const std::vector<SymmetryPlane>& planes,
-                         const NeighborList& nl) {
+/// ghosts a fresh build within `support` would create. With `own_h` a pair's support is h_i + h_j (a ghost
+/// has its source's h), else `support`.
+std::size_t missed_pairs(const Particles& P, const std::vector<SymmetryPlane>& planes, const NeighborList& nl,
+                         double support = kSupport, bool own_h = false) {
     Particles fresh = P;
     fresh.resize(fresh.n_real);
-    build_ghosts(fresh, planes, kSupport);
+    build_ghosts(fresh, planes, support);
+    auto h_of = [&](std::size_t p) {
+        return p < fresh.n_real ? P.h[p] : P.h[fresh.ghost_src[p - fresh.n_real]];
+    };
     std::size_t missed = 0;
     for (std::size_t i = 0; i < P.n_real; ++i) {
         auto listed = [&](const Vec3& r) {
@@ -54,9 +58,11 @@ std::size_t missed_pairs(const Particles& P, const std::vector<SymmetryPlane>& p
                 if ((P.r.get(nl.index[s]) - r).norm() < 1e-12) return true;
             return false;
         };
-        for (std::size_t j = 0; j < fresh.size(); ++j)
-            if (j != i && (fresh.r.get(i) - fresh.r.get(j)).norm() < kSupport && !listed(fresh.r.get(j)))
+        for (std::size_t j = 0; j < fresh.size(); ++j) {
+            const double need = own_h ? h_of(i) + h_of(j) : support;
+            if (j != i && (fresh.r.get(i) - fresh.r.get(j)).norm() < need && !listed(fresh.r.get(j)))
                 ++missed;
+        }
     }
     return missed;
 }
@@ -149,4 +155,78 @@ TEST(ListGuard, PairClosingAcrossNeighbouringCellsIsStale) {
         P.r.x[1] = 0.20;
         EXPECT_TRUE(b.guard.stale(P, {}, kSupport)) << far;
     }
+}
+
+// Variable h: lists to each real's own radius (h_i + max h)(1 + skin), as the propagator builds them, then
+// random motions and growing h. Whenever the guard keeps the lists, no pair within h_i + h_j is missing;
+// and the own radii list fewer pairs than the common reach.
+TEST(ListGuard, OwnRadiiNeverMissAPairWithinTheirSupport) {
+    const std::vector<SymmetryPlane> planes{{2, 0.0}};
+    constexpr double skin = 0.1;
+    std::mt19937_64 rng(17);
+    std::normal_distribution<double> g(0.0, 1.0);
+    std::uniform_real_distribution<double> u(0.0, 1.0);
+    int kept = 0, stale = 0;
+    for (int trial = 0; trial < 60; ++trial) {
+        Particles P = cloud(700, 300 + trial);
+        P.h.assign(P.size(), 0.0);
+        for (std::size_t i = 0; i < P.n_real; ++i) P.h[i] = 0.06 + 0.05 * u(rng) * u(rng);  // a few large
+        const double hmax = *std::max_element(P.h.begin(), P.h.end()), reach = (1.0 + skin) * 2.0 * hmax;
+        build_ghosts(P, planes, reach);
+        std::vector<double> own(P.n_real);
+        for (std::size_t i = 0; i < P.n_real; ++i) own[i] = std::min(reach, (1.0 + skin) * (P.h[i] + hmax));
+        Built b;
+        b.grid.build(P.r.x, P.r.y, P.r.z, reach);
+        b.nl.build(P, b.grid, own);
+        b.guard.reset(P, planes, reach, own);
+        NeighborList common;
+        common.build(P, b.grid, reach);
+        EXPECT_LT(b.nl.index.size(), common.index.size());
+        const double amp = 0.0004 * (trial % 20 + 1), grow = 0.004 * (trial % 10);
+        for (std::size_t i = 0; i < P.n_real; ++i) {
+            Vec3 r = P.r.get(i);
+            r += amp * Vec3(g(rng), g(rng), g(rng));
+            r.z() = std::max(r.z(), 1e-3);
+            P.r.set(i, r);
+            P.h[i] *= 1.0 + grow * u(rng);
+        }
+        update_ghosts(P);
+        const double hmax_now = *std::max_element(P.h.begin(), P.h.begin() + P.n_real);
+        if (b.guard.stale(P, planes, 2.0 * hmax_now)) {
+            ++stale;
+        } else {
+            ++kept;
+            EXPECT_EQ(missed_pairs(P, planes, b.nl, 2.0 * hmax_now, true), 0u) << "trial " << trial;
+        }
+    }
+    EXPECT_GT(kept, 5);
+    EXPECT_GT(stale, 5);
+}
+
+// Own radii: a small particle (h 0.06, R = 1.1 (0.06 + 0.11) = 0.187) and a large one (h 0.11), 0.19
+// apart at the build, so only the large one lists the pair. Closing by 0.021 brings them within
+// h_i + h_j = 0.17: stale, although the common reach's bound (0.242 - 0.22 = 0.022 of room) would keep them.
+TEST(ListGuard, OwnRadiusPairClosingWithinTheSupportIsStale) {
+    Particles P;
+    P.resize(2);
+    P.n_real = 2;
+    P.r.set(0, Vec3(0.01, 0.1, 0.1));
+    P.r.set(1, Vec3(0.20, 0.1, 0.1));
+    P.h = {0.06, 0.11};
+    const double reach = 1.1 * 0.22;
+    const std::vector<double> own{1.1 * (0.06 + 0.11), reach};
+    Built b;
+    b.grid.build(P.r.x, P.r.y, P.r.z, reach);
+    b.nl.build(P, b.grid, own);
+    b.guard.reset(P, {}, reach, own);
+    ASSERT_EQ(b.nl.count(0), 0u);
+    ASSERT_EQ(b.nl.count(1), 1u);
+    EXPECT_FALSE(b.guard.stale(P, {}, 0.22));
+    P.r.x[1] = 0.179;  // 0.169 apart
+    EXPECT_TRUE(b.guard.stale(P, {}, 0.22));
+    ListGuard common;  // the same motion against lists to the common reach: still valid
+    P.r.x[1] = 0.20;
+    common.reset(P, {}, reach);
+    P.r.x[1] = 0.179;
+    EXPECT_FALSE(common.stale(P, {}, 0.22));
 }
