@@ -11,8 +11,9 @@ a rule on it is exact for that link: a run stopped earlier would have had this c
   tools/stop_rule_replay.py --run RUN_DIR --rule NAME:WINDOW_TAU:TOL   (one run: its stop time and census)
 
 STUDY_DIR holds study.json (the plan: velocities and members per series) and runs/ (or store/runs/).
-A rule is the window in units of the transit time tau = D / c0 and a settle tolerance (0: the census must
-not change at all, as run.settle_tol = 0; > 0: as run.settle_tol). t_min stays 10 tau.
+A rule is the window in units of the transit time tau = D / c0, a settle tolerance (0: the census must
+not change at all, as run.settle_tol = 0; > 0: as run.settle_tol) and, optionally, a t_max in units of tau
+(NAME:WINDOW_TAU:TOL:TMAX_TAU; without it the run's own t_max). t_min stays 10 tau.
 """
 import argparse
 import csv
@@ -52,12 +53,14 @@ def read_runs(store):
     return runs
 
 
-def replay(run, window_tau, tol):
-    """The census row at which the rule stops the run (the last row if it never settles)."""
+def replay(run, window_tau, tol, t_max_tau=None):
+    """The census row at which the rule stops the run (the last row if it never settles; with t_max_tau,
+    the first row at or after that t_max, where a run with that t_max takes its last census)."""
     deck = run["deck"]
     r = deck["run"]
     tau = r["t_min"] / 10.0  # t_min = 10 tau in the studies' decks ("auto")
     t_min, window = r["t_min"], window_tau * tau
+    t_cap = t_max_tau * tau if t_max_tau else float("inf")
     one = 1.0 / run["n"]
     hist = run["history"]
     since, ref = 0.0, hist[0]
@@ -70,7 +73,7 @@ def replay(run, window_tau, tol):
         elif not (abs(row[2] - ref[2]) <= tol * ref[2] and abs(row[3] - ref[3]) <= tol * max(ref[3], one)):
             since, ref = t, row
         prev = row
-        if t >= t_min and t - since >= window:
+        if (t >= t_min and t - since >= window) or t >= t_cap * (1.0 - 1e-12):
             return row
     return hist[-1]
 
@@ -105,14 +108,14 @@ def main():
     ap.add_argument("study_dir", nargs="?")
     ap.add_argument("--run", help="replay the rule on this one run directory")
     ap.add_argument("--rule", action="append", default=[],
-                    help="NAME:WINDOW_TAU:TOL (default: exact:5:0, win3:3:0, tol0.01:5:0.01, tol0.02:5:0.02)")
+                    help="NAME:WINDOW_TAU:TOL[:TMAX_TAU] (default: exact:5:0, win3:3:0, tol0.01:5:0.01, tol0.02:5:0.02)")
     ap.add_argument("--json", help="write the table as JSON here")
     a = ap.parse_args()
-    rules = [r.split(":") for r in (a.rule or ["exact:5:0", "win3:3:0", "win2:2:0", "tol0.005:5:0.005",
+    rules = [(r.split(":") + [None])[:4] for r in (a.rule or ["exact:5:0", "win3:3:0", "win2:2:0", "tol0.005:5:0.005",
                                                "tol0.01:5:0.01", "tol0.02:5:0.02"])]
     if a.run:
-        name, w, tol = rules[0]
-        t, n, largest, m2 = replay(read_run(a.run), float(w), float(tol))
+        name, w, tol, cap = rules[0]
+        t, n, largest, m2 = replay(read_run(a.run), float(w), float(tol), float(cap) if cap else None)
         print(f"{name}: stop at t = {t!r} s, {n} fragments, largest {largest!r}, M2/M1 {m2!r}")
         return
     with open(os.path.join(a.study_dir, "study.json")) as f:
@@ -128,9 +131,9 @@ def main():
             continue
         # The stored stop first: the replay of the rule the runs were made with must give their final census.
         base = None
-        for name, w, tol in rules:
-            w, tol = float(w), float(tol)
-            rows = [[replay(runs[k], w, tol) for k in ks] for ks in keys]
+        for name, w, tol, cap in rules:
+            w, tol, cap = float(w), float(tol), float(cap) if cap else None
+            rows = [[replay(runs[k], w, tol, cap) for k in ks] for ks in keys]
             samples = [[r[3] for r in rs] for rs in rows]
             vc, vc_err, mavr = vc_bootstrap(vel, samples)
             errs = [mavr_err(x) for x in samples]

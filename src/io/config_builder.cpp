@@ -141,7 +141,10 @@ void build_stop(Deck& d, const RunConfig& cfg, StopSpec& st) {
     st.t_min = auto_or(d, "run.t_min", 10.0 * tau);
     st.t_window = auto_or(d, "run.t_window", 5.0 * tau);
     st.census_every = auto_or(d, "run.census_every", 0.25 * tau);
-    st.t_max = auto_or(d, "run.t_max", 10.0 * st.t_min);
+    // 60 tau: replayed on the census histories of 9 stored studies (17 series) it leaves every V_c and moves
+    // M_avr by at most 0.97 standard errors against 100 tau, and ends runs that never settle 40 % sooner
+    // (docs/performance.md, "The automatic stop").
+    st.t_max = auto_or(d, "run.t_max", 6.0 * st.t_min);
     if (st.automatic && st.t_max < st.t_min)
         d.fail("run.t_max", fmt::format("{} is before run.t_min = {}", format_quantity(st.t_max, Dim::Time),
                                         format_quantity(st.t_min, Dim::Time)));

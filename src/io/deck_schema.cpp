@@ -192,7 +192,7 @@ const std::vector<KeySpec> kSchema = {
     {"run", "census_every", K::Quantity, Dim::Time, "\"auto\"", 0, 1, true, false, "auto",
      "census interval; \"auto\" = L/(4 c0)"},
     {"run", "t_max", K::Quantity, Dim::Time, "\"auto\"", 0, 1, true, false, "auto",
-     "hard stop for t_end = auto; \"auto\" = 10 t_min"},
+     "hard stop for t_end = auto; \"auto\" = 6 t_min"},
     {"run", "threads", K::Integer, Dim::None, "0", 0, 4096, false, false, "", "OpenMP threads (0: all cores)",
      TO(threads)},
     {"run", "seed", K::Integer, Dim::None, "1", 0, 9.0e15, false, false, "",
