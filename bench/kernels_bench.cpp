@@ -6,6 +6,8 @@
  *  lacks it); the plain ones run the best level. Run: build/bench/kernels_bench [--benchmark_filter=...]. */
 #include <benchmark/benchmark.h>
 
+#include <string>
+
 #include "analysis/fragments.hpp"
 #include "core/cell_grid.hpp"
 #include "core/isa.hpp"
@@ -23,22 +25,28 @@
 using namespace fragsph;
 
 namespace {
-/// The shared state: a propagator 200 steps into the N = 17269 impact at 0.6 km/s.
+/// The shared state: a propagator 200 steps into the N = 17269 impact at 0.6 km/s, in the default scheme
+/// or in the ls-dyna one (variable h).
 struct State {
     RunConfig cfg;
     Propagator prop;
-    State() : cfg(make_cfg()), prop(cfg.prop, make_initial_state(cfg)) {
+    explicit State(const char* scheme) : cfg(make_cfg(scheme)), prop(cfg.prop, make_initial_state(cfg)) {
         for (int s = 0; s < 200; ++s) prop.step();
     }
-    static RunConfig make_cfg() {
+    static RunConfig make_cfg(const char* scheme) {
         Deck d = Deck::from_text(default_deck_text(), "bench");
         d.set("body.diameter=6.35 mm");
+        d.set(std::string("sph.scheme=") + scheme);
         d.resolve();
         return prepare_run(d).cfg;
     }
 };
 State& state() {
-    static State s;
+    static State s("corrected");
+    return s;
+}
+State& state_ls_dyna() {
+    static State s("ls-dyna");
     return s;
 }
 /// The level a ".../level:K" benchmark asks for; false (and the benchmark skipped) if the CPU lacks it.
@@ -69,12 +77,18 @@ static void neighbor_search(benchmark::State& st, Isa isa) {
     per_particle(st, P.n_real);
 }
 
-static void gradient(benchmark::State& st, Isa isa) {
-    State& s = state();
+static void gradient_of(benchmark::State& st, State& s, Isa isa) {
     Particles P = s.prop.particles();
     PassWorkspace ws;
     for (auto _ : st) gradient_pass(P, s.prop.neighbors(), s.cfg.prop.sph, ws, isa);
     per_particle(st, P.n_real);
+}
+static void gradient(benchmark::State& st, Isa isa) {
+    gradient_of(st, state(), isa);
+}
+/// Pass 1 with variable h and the lists to each real's own radius (the ls-dyna scheme).
+static void gradient_ls_dyna(benchmark::State& st, Isa isa) {
+    gradient_of(st, state_ls_dyna(), isa);
 }
 
 static void force(benchmark::State& st, Isa isa) {
@@ -101,6 +115,7 @@ static void force(benchmark::State& st, Isa isa) {
 
 FRAGSPH_BENCH_LEVELS(NeighborSearch, neighbor_search);
 FRAGSPH_BENCH_LEVELS(GradientPass, gradient);
+FRAGSPH_BENCH_LEVELS(GradientPassLsDyna, gradient_ls_dyna);
 FRAGSPH_BENCH_LEVELS(ForcePass, force);
 
 /// Diagnostic: the force pass with each particle's pairs pointed at the 32 records after its own (all in
