@@ -78,6 +78,12 @@ def replay(run, window_tau, tol, t_max_tau=None):
     return hist[-1]
 
 
+def parse_rule(text):
+    """NAME:WINDOW_TAU:TOL[:TMAX_TAU] as (name, window, tol, t_max or None)."""
+    name, w, tol, *cap = text.split(":")
+    return name, float(w), float(tol), float(cap[0]) if cap else None
+
+
 def series_plan(study):
     """[(label, regime, velocities, members)] of the link-1.5 (first) clustering."""
     out = []
@@ -108,14 +114,15 @@ def main():
     ap.add_argument("study_dir", nargs="?")
     ap.add_argument("--run", help="replay the rule on this one run directory")
     ap.add_argument("--rule", action="append", default=[],
-                    help="NAME:WINDOW_TAU:TOL[:TMAX_TAU] (default: exact:5:0, win3:3:0, tol0.01:5:0.01, tol0.02:5:0.02)")
+                    help="NAME:WINDOW_TAU:TOL[:TMAX_TAU] (default: exact:5:0, win3:3:0, win2:2:0, "
+                         "tol0.005:5:0.005, tol0.01:5:0.01, tol0.02:5:0.02)")
     ap.add_argument("--json", help="write the table as JSON here")
     a = ap.parse_args()
-    rules = [(r.split(":") + [None])[:4] for r in (a.rule or ["exact:5:0", "win3:3:0", "win2:2:0", "tol0.005:5:0.005",
-                                               "tol0.01:5:0.01", "tol0.02:5:0.02"])]
+    rules = [parse_rule(r) for r in (a.rule or ["exact:5:0", "win3:3:0", "win2:2:0", "tol0.005:5:0.005",
+                                                "tol0.01:5:0.01", "tol0.02:5:0.02"])]
     if a.run:
         name, w, tol, cap = rules[0]
-        t, n, largest, m2 = replay(read_run(a.run), float(w), float(tol), float(cap) if cap else None)
+        t, n, largest, m2 = replay(read_run(a.run), w, tol, cap)
         print(f"{name}: stop at t = {t!r} s, {n} fragments, largest {largest!r}, M2/M1 {m2!r}")
         return
     with open(os.path.join(a.study_dir, "study.json")) as f:
@@ -132,7 +139,6 @@ def main():
         # The stored stop first: the replay of the rule the runs were made with must give their final census.
         base = None
         for name, w, tol, cap in rules:
-            w, tol, cap = float(w), float(tol), float(cap) if cap else None
             rows = [[replay(runs[k], w, tol, cap) for k in ks] for ks in keys]
             samples = [[r[3] for r in rs] for rs in rows]
             vc, vc_err, mavr = vc_bootstrap(vel, samples)
