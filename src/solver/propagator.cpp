@@ -82,10 +82,7 @@ void Propagator::rebuild_lists() {
     } else {
         // A pair needs h_i + h_j: i lists to (h_i + max h)(1 + skin), not to the reach 2 max h (1 + skin),
         // which one grown h would impose on every list (up to twice the pairs).
-        const std::size_t n = P_.n_real;
-        const double hmax = 0.5 * support(), grow = 1.0 + cfg_.sph.skin;
-        std::vector<double> own(n);
-        for (std::size_t i = 0; i < n; ++i) own[i] = std::min(reach, grow * (P_.h[i] + hmax));
+        const std::vector<double> own = own_list_radii(P_, cfg_.sph.skin);
         nl_.build(P_, grid_, own);
         guard_.reset(P_, cfg_.planes, reach, own);
     }

@@ -157,9 +157,9 @@ TEST(ListGuard, PairClosingAcrossNeighbouringCellsIsStale) {
     }
 }
 
-// Variable h: lists to each real's own radius (h_i + max h)(1 + skin), as the propagator builds them, then
-// random motions and growing h. Whenever the guard keeps the lists, no pair within h_i + h_j is missing;
-// and the own radii list fewer pairs than the common reach.
+// Variable h: lists to each real's own radius (h_i + max h)(1 + skin) (own_list_radii, as the propagator
+// builds them), then random motions and growing h. Whenever the guard keeps the lists, no pair within
+// h_i + h_j is missing; and the own radii list fewer pairs than the common reach.
 TEST(ListGuard, OwnRadiiNeverMissAPairWithinTheirSupport) {
     const std::vector<SymmetryPlane> planes{{2, 0.0}};
     constexpr double skin = 0.1;
@@ -173,8 +173,7 @@ TEST(ListGuard, OwnRadiiNeverMissAPairWithinTheirSupport) {
         for (std::size_t i = 0; i < P.n_real; ++i) P.h[i] = 0.06 + 0.05 * u(rng) * u(rng);  // a few large
         const double hmax = *std::max_element(P.h.begin(), P.h.end()), reach = (1.0 + skin) * 2.0 * hmax;
         build_ghosts(P, planes, reach);
-        std::vector<double> own(P.n_real);
-        for (std::size_t i = 0; i < P.n_real; ++i) own[i] = std::min(reach, (1.0 + skin) * (P.h[i] + hmax));
+        const std::vector<double> own = own_list_radii(P, skin);
         Built b;
         b.grid.build(P.r.x, P.r.y, P.r.z, reach);
         b.nl.build(P, b.grid, own);
