@@ -32,7 +32,7 @@ fragsph_test(solver_unit_tests solver/list_guard_test.cpp solver/settle_tol_test
 add_executable(verification_tests verification/planar_impact_test.cpp verification/waves_test.cpp
   verification/taylor_bar_test.cpp verification/rings_test.cpp verification/contact_plane_test.cpp
   verification/conservation_test.cpp verification/behaviour_test.cpp verification/mirror_crossing_test.cpp
-  verification/ls_dyna_scheme_test.cpp support/deck_run.cpp)
+  verification/ls_dyna_scheme_test.cpp verification/leapfrog_test.cpp support/deck_run.cpp)
 target_link_libraries(verification_tests PRIVATE fragsph_lib GTest::gtest_main)
 target_include_directories(verification_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_definitions(verification_tests PRIVATE FRAGSPH_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

@@ -143,6 +143,12 @@ const std::vector<KeySpec> kSchema = {
      "cubic-spline|wendland-c2", "smoothing kernel (support 2h)"},
     {"sph", "h_factor", K::Quantity, Dim::None, "1.2", 0.8, 3.0, false, false, "", "smoothing length h / a"},
     {"sph", "cfl", K::Quantity, Dim::None, "0.3", 0, 1, true, false, "", "Courant number", TO(prop.cfl)},
+    {"sph", "integrator", K::Choice, Dim::None, "\"predictor-corrector\"", -inf, inf, false, false,
+     "predictor-corrector|leapfrog",
+     "time integration: the predictor-corrector (one pass of each kind a step), or central differences in "
+     "kick-drift-kick form, LS-DYNA's explicit scheme (stress advanced from the half-step velocity, forces "
+     "of the new stress: one gradient and two force passes a step)",
+     TO(prop.integrator)},
     {"sph", "skin", K::Quantity, Dim::None, "0.1", 0, 1, false, false, "",
      "neighbour-list skin as a fraction of the support 2h (lists rebuilt when particles may cross it)",
      TO(prop.sph.skin)},

@@ -155,7 +155,15 @@ YieldModel Propagator::return_model(std::size_t i) const {
     return ym.with_rate_factor(ym.rate_factor(effective_total_rate(L)));
 }
 
-void Propagator::predict(double dt) {
+void Propagator::copy_rates_as_step_start() {
+    const std::size_t n = P_.n_real;
+    copy_real(a0_, P_.acc, n), copy_real(drho0_, P_.drho, n), copy_real(de0_, P_.de, n);
+    copy_real(dS0_, P_.dS, n);
+    if (cfg_.sph.variable_h) copy_real(dh0_, P_.dh, n);
+}
+
+void Propagator::predict(double dt, bool half_kick) {
+    const double kv = half_kick ? 0.5 * dt : dt;  // the velocity's step: v^{n+1/2} or the end of the step
     const std::size_t n = P_.n_real;
     const Material& mat = cfg_.material;
     const double G = mat.shear_modulus();
@@ -166,9 +174,9 @@ void Propagator::predict(double dt) {
         P_.r.x[i] += dt * v0_.x[i] + 0.5 * dt * dt * a0_.x[i];
         P_.r.y[i] += dt * v0_.y[i] + 0.5 * dt * dt * a0_.y[i];
         P_.r.z[i] += dt * v0_.z[i] + 0.5 * dt * dt * a0_.z[i];
-        P_.v.x[i] = v0_.x[i] + dt * a0_.x[i];
-        P_.v.y[i] = v0_.y[i] + dt * a0_.y[i];
-        P_.v.z[i] = v0_.z[i] + dt * a0_.z[i];
+        P_.v.x[i] = v0_.x[i] + kv * a0_.x[i];
+        P_.v.y[i] = v0_.y[i] + kv * a0_.y[i];
+        P_.v.z[i] = v0_.z[i] + kv * a0_.z[i];
         P_.rho[i] = rho0_[i] + dt * drho0_[i];
         P_.e[i] = e0_[i] + dt * de0_[i];
         if (!h0_.empty()) P_.h[i] = h0_[i] + dt * dh0_[i], bound_h(i);
@@ -227,6 +235,7 @@ void Propagator::fracture() {
 }
 
 void Propagator::step() {
+    if (cfg_.integrator == Integrator::Leapfrog) return step_leapfrog();
     const double dt = dt_;
     {
         auto s = timers_.scope(Phase::Integrate);
@@ -242,6 +251,10 @@ void Propagator::step() {
         auto s = timers_.scope(Phase::Fracture);
         fracture();
     }
+    finish_step(dt);
+}
+
+void Propagator::finish_step(double dt) {
     t_ += dt;
     ++steps_;
     {

@@ -8,7 +8,10 @@
  *               plastic strain update) -> fracture -> health check -> reals that crossed a symmetry plane
  *               reflected back as their twins.
  *  One neighbour search and two passes per step. Positions follow velocity Verlet, so with forces of zero
- *  net torque the angular momentum is conserved to round-off. */
+ *  net torque the angular momentum is conserved to round-off.
+ *
+ *  step_leapfrog() (sph.integrator = "leapfrog"): central differences for the motion with the trapezoidal
+ *  stress update, two evaluations a step (solver/leapfrog.cpp). */
 #pragma once
 
 #include <array>
@@ -27,11 +30,18 @@
 
 namespace fragsph {
 
+/// Time integration (sph.integrator); the values in the order of the key's words.
+enum class Integrator {
+    PredictorCorrector,  ///< one evaluation a step: predict, evaluate, trapezoidal correction
+    Leapfrog,            ///< central differences (LS-DYNA's): kick, drift, stress update, forces, kick
+};
+
 struct PropagatorConfig {
     SphParams sph;
     Material material;
     std::vector<SymmetryPlane> planes;
     double cfl{};  ///< Courant number [-] (sph.cfl)
+    Integrator integrator = Integrator::PredictorCorrector;
     bool operator==(const PropagatorConfig&) const = default;
 };
 
@@ -96,9 +106,12 @@ private:
     bool lists_stale() const;  ///< true once particles may have crossed the skin since the last build
     void rebuild_lists();
     void save_step_start();
-    void predict(double dt);
+    void predict(double dt, bool half_kick = false);
+    void copy_rates_as_step_start();  ///< the last evaluation's rates as the corrector's first
     void correct(double dt);
+    void step_leapfrog();
     void fracture();
+    void finish_step(double dt);  ///< clock, pressure refresh and health check, plane crossings, contact
     double stable_dt() const;
 
     PropagatorConfig cfg_;

@@ -26,3 +26,10 @@ lsd=(--set impact.velocity="1.2 km/s" --set sph.scheme=ls-dyna --set run.t_end="
 cmp "$d/l1/fragments.csv" "$d/l2/fragments.csv"
 cmp "$d/l1/census.csv" "$d/l2/census.csv"
 echo "sph.scheme = ls-dyna: fragments.csv identical ($(wc -l < "$d/l1/fragments.csv") lines)"
+# The leapfrog integrator (two evaluations a step) at LS-DYNA's Courant number, in the same spray.
+lf=("${lsd[@]}" --set sph.integrator=leapfrog --set sph.cfl=0.9)
+"$bin" run "${lf[@]}" --threads 1 --out "$d/f1" -q > /dev/null
+"$bin" run "${lf[@]}" --threads 2 --out "$d/f2" -q > /dev/null
+cmp "$d/f1/fragments.csv" "$d/f2/fragments.csv"
+cmp "$d/f1/census.csv" "$d/f2/census.csv"
+echo "sph.integrator = leapfrog: fragments.csv identical ($(wc -l < "$d/f1/fragments.csv") lines)"

@@ -41,6 +41,7 @@ expect 2 "sph.smoothing" -- "$bin" run --set sph.smoothing=adaptive --out "$d/o"
 expect 2 "sph.artificial_stress" -- "$bin" run --set sph.scheme=ls-dyna --set sph.artificial_stress=0.3 --out "$d/o"
 expect 2 "sph.momentum_form" -- "$bin" run --set sph.momentum_form=density --out "$d/o"
 expect 2 "material.rate" -- "$bin" run --set material.rate=effective --out "$d/o"
+expect 2 "sph.integrator" -- "$bin" run --set sph.integrator=verlet --out "$d/o"
 expect 2 "run.settle_tol_long" -- "$bin" run --set run.settle_tol_long=0.9 --out "$d/o"
 # What a careless user types (issue table): refused at once, one line each.
 expect 2 "--set body.lattice=0.01 mm: key 'body.lattice': the body (sphere, body.lattice = 10 um) has about 5.24e+14 particles, more than run.max_particles" -- timeout 10 "$bin" run --set body.diameter="1 m" --set body.lattice="0.01 mm" --out "$d/o"

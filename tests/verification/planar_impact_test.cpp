@@ -58,16 +58,16 @@ TEST_P(Hugoniot, ShockPressureAndSpeedMatchTheJumpConditions) {
         100 * (p / p_ref - 1));
 }
 
-INSTANTIATE_TEST_SUITE_P(PlanarImpact, Hugoniot,
-                         ::testing::Combine(::testing::Values(300.0, 600.0, 1000.0),
-                                            ::testing::Values(std::string("corrected"),
-                                                              std::string("ls-dyna"),
-                                                              std::string("ls-dyna-density"))),
-                         [](const auto& info) {
-                             std::string s = std::get<1>(info.param);
-                             std::erase(s, '-');
-                             return std::to_string(static_cast<int>(std::get<0>(info.param))) + "_" + s;
-                         });
+INSTANTIATE_TEST_SUITE_P(
+    PlanarImpact, Hugoniot,
+    ::testing::Combine(::testing::Values(300.0, 600.0, 1000.0),
+                       ::testing::Values(std::string("corrected"), std::string("ls-dyna"),
+                                         std::string("ls-dyna-density"), std::string("ls-dyna-leapfrog"))),
+    [](const auto& info) {
+        std::string s = std::get<1>(info.param);
+        std::erase(s, '-');
+        return std::to_string(static_cast<int>(std::get<0>(info.param))) + "_" + s;
+    });
 
 TEST(PlanarImpact, ElasticPrecursorTravelsAtTheLongitudinalSpeed) {
     // 0.1 km/s: the plastic wave (~5.4 km/s) falls ~1 km/s behind the precursor; 16 mm: the precursor's
