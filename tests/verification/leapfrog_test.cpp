@@ -8,7 +8,6 @@
  *  thread-count determinism in tests/app/determinism_test.sh. */
 #include <gtest/gtest.h>
 
-#include <cmath>
 #include <cstdio>
 #include <string>
 #include <tuple>
@@ -17,28 +16,17 @@
 #include "solver/propagator.hpp"
 #include "solver/run_loop.hpp"
 #include "support/deck_run.hpp"
+#include "support/spinning_sphere.hpp"
 
 using namespace fragsph;
 
 TEST(Leapfrog, SpinningSphereKeepsLinearAndAngularMomentum) {
-    RunConfig cfg =
+    const RunConfig cfg =
         test::config_from("", {"boundary.planes=[]", "body.diameter=2.4 mm", "sph.integrator=leapfrog"});
-    Particles P = make_initial_state(cfg);
-    Vec3 c = Vec3::Zero();
-    for (std::size_t i = 0; i < P.n_real; ++i) c += P.r.get(i);
-    c /= static_cast<double>(P.n_real);
-    const Vec3 omega(2e5, -1e5, 3e4);  // as in conservation_test.cpp: surface speed ~270 m/s
-    for (std::size_t i = 0; i < P.n_real; ++i) P.v.set(i, Vec3(40, -25, 10) + omega.cross(P.r.get(i) - c));
-    Propagator prop(cfg.prop, std::move(P));
-    const Vec3 p0 = prop.momentum(), L0 = prop.angular_momentum();
-    const double M = 2710.0 * std::pow(0.198e-3, 3) * static_cast<double>(prop.particles().n_real);
-    for (int s = 0; s < 300; ++s) prop.step();
-    const Vec3 p1 = prop.momentum(), L1 = prop.angular_momentum();
-    const double pscale = M * 300.0, Lscale = L0.norm();
-    EXPECT_LT((p1 - p0).norm() / pscale, 1e-12) << "dp = " << (p1 - p0).transpose();
-    EXPECT_LT((L1 - L0).norm() / Lscale, 1e-11) << "dL/L = " << (L1 - L0).norm() / Lscale;
-    std::printf("[leapfrog spin] |dp|/p = %.2e, |dL|/L = %.2e after %ld steps\n", (p1 - p0).norm() / pscale,
-                (L1 - L0).norm() / Lscale, prop.steps());
+    const test::MomentumDrift d = test::spinning_sphere_drift(cfg, 300);  // conservation_test.cpp's case
+    EXPECT_LT(d.dp, 1e-12);
+    EXPECT_LT(d.dL, 1e-11);
+    std::printf("[leapfrog spin] |dp|/p = %.2e, |dL|/L = %.2e after %ld steps\n", d.dp, d.dL, d.steps);
 }
 
 // Each scheme at the predictor-corrector's Courant number, and ls-dyna at LS-DYNA's (TSSFAC 0.9). The
