@@ -117,7 +117,9 @@ void print_dry_run(const RunConfig& cfg, const Particles& initial) {
     const int threads = cfg.threads > 0 ? cfg.threads : omp_get_max_threads();
     // Whole-run throughput per thread on this project's machine (docs/performance.md, N = 17269: 5e5-9e5
     // with a fixed h, ~0.7 of that with a variable one); an estimate only.
-    const double rate = (cfg.prop.sph.variable_h ? 4.5e5 : 6.5e5) * threads;
+    // The leapfrog evaluates twice a step: half the particle-steps per second.
+    const double evals = cfg.prop.integrator == Integrator::Leapfrog ? 2.0 : 1.0;
+    const double rate = (cfg.prop.sph.variable_h ? 4.5e5 : 6.5e5) * threads / evals;
     const double t_lo = cfg.stop.automatic ? cfg.stop.t_min + cfg.stop.t_window : cfg.stop.t_end;
     const double t_hi = cfg.stop.automatic ? cfg.stop.t_max : cfg.stop.t_end;
     fmt::print("fragsph run --dry-run: nothing is run\n");
