@@ -4,13 +4,18 @@
  *  pairwise antisymmetric forces, so only round-off is allowed (conservation_test.cpp's reference). Angular
  *  momentum: positions advance by the half-step velocity, exact for central forces with corrected
  *  gradients. Energy over a 1.5 km/s impact: exact semi-discretely, the time-integration error under 1 %.
+ *  Order in time: a free elastic sphere's positions at a fixed time against a run at an eighth of the
+ *  Courant number; both integrators second order (the error quarters as the step halves).
  *  The Hugoniot of ls-dyna with the leapfrog at Courant number 0.9 is in planar_impact_test.cpp, its
  *  thread-count determinism in tests/app/determinism_test.sh. */
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <string>
 #include <tuple>
+#include <vector>
 
 #include "solver/initial_state.hpp"
 #include "solver/propagator.hpp"
@@ -56,3 +61,50 @@ INSTANTIATE_TEST_SUITE_P(Leapfrog, LeapfrogEnergy,
                              std::erase(s, '.');
                              return s;
                          });
+
+namespace {
+// Positions at time t of a free elastic sphere in a small uniform expansion (strain 2e-3 a microsecond, so
+// it stays elastic and rings at its breathing mode), stepped at Courant number cfl: the last step before t
+// carried to t with its velocity, an error of the order dt^2, like the scheme's.
+std::vector<Vec3> breathing_positions(const std::string& scheme, const std::string& integrator, double cfl,
+                                      double t) {
+    const RunConfig cfg = test::config_from(
+        "", {"boundary.planes=[]", "body.diameter=2.4 mm", "fracture.model=none", "impact.velocity=0",
+             "sph.scheme=" + scheme, "sph.integrator=" + integrator, "sph.cfl=" + std::to_string(cfl)});
+    Particles P = make_initial_state(cfg);
+    Vec3 c = Vec3::Zero();
+    for (std::size_t i = 0; i < P.n_real; ++i) c += P.r.get(i);
+    c /= static_cast<double>(P.n_real);
+    for (std::size_t i = 0; i < P.n_real; ++i) P.v.set(i, 2e3 * (P.r.get(i) - c));
+    Propagator prop(cfg.prop, std::move(P));
+    while (prop.time() + prop.dt() <= t) prop.step();
+    const Particles& Q = prop.particles();
+    std::vector<Vec3> x(Q.n_real);
+    for (std::size_t i = 0; i < Q.n_real; ++i) x[i] = Q.r.get(i) + (t - prop.time()) * Q.v.get(i);
+    return x;
+}
+
+double max_distance(const std::vector<Vec3>& a, const std::vector<Vec3>& b) {
+    double d = 0.0;
+    for (std::size_t i = 0; i < a.size(); ++i) d = std::max(d, (a[i] - b[i]).norm());
+    return d;
+}
+}  // namespace
+
+// Both integrators are second order in time, in both schemes: halving the Courant number divides the
+// position error at a fixed time by ~4 (the reference: Courant 0.0375). Measured orders are printed; 1.6 is
+// the bound.
+TEST(Leapfrog, BothIntegratorsAreSecondOrderInTime) {
+    const double t = 1.0e-6;
+    for (const std::string scheme : {"corrected", "ls-dyna"})
+        for (const std::string integ : {"predictor-corrector", "leapfrog"}) {
+            const auto ref = breathing_positions(scheme, integ, 0.0375, t);
+            const double e1 = max_distance(breathing_positions(scheme, integ, 0.3, t), ref);
+            const double e2 = max_distance(breathing_positions(scheme, integ, 0.15, t), ref);
+            const double order = std::log2(e1 / e2);
+            EXPECT_GT(order, 1.6) << scheme << ", " << integ << ": errors " << e1 << ", " << e2 << " m";
+            std::printf(
+                "[order %s, %s] position error at 1 us: %.3e m (Courant 0.3), %.3e m (0.15): order %.2f\n",
+                scheme.c_str(), integ.c_str(), e1, e2, order);
+        }
+}
