@@ -145,9 +145,9 @@ const std::vector<KeySpec> kSchema = {
     {"sph", "cfl", K::Quantity, Dim::None, "0.3", 0, 1, true, false, "", "Courant number", TO(prop.cfl)},
     {"sph", "integrator", K::Choice, Dim::None, "\"predictor-corrector\"", -inf, inf, false, false,
      "predictor-corrector|leapfrog",
-     "time integration: the predictor-corrector (one pass of each kind a step), or central differences in "
-     "kick-drift-kick form, LS-DYNA's explicit scheme (stress advanced from the half-step velocity, forces "
-     "of the new stress: one gradient and two force passes a step)",
+     "time integration: the predictor-corrector (one evaluation a step), or central differences for the "
+     "motion in kick-drift-kick form (LS-DYNA's explicit scheme) with the same trapezoidal update of rho, e, "
+     "h and S (two evaluations a step)",
      TO(prop.integrator)},
     {"sph", "skin", K::Quantity, Dim::None, "0.1", 0, 1, false, false, "",
      "neighbour-list skin as a fraction of the support 2h (lists rebuilt when particles may cross it)",

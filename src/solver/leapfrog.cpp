@@ -15,10 +15,6 @@
  *  not (docs/parity.md). */
 #include "solver/propagator.hpp"
 
-#include <algorithm>
-
-#include "physics/strength.hpp"
-
 namespace fragsph {
 
 void Propagator::step_leapfrog() {
@@ -26,12 +22,12 @@ void Propagator::step_leapfrog() {
     const std::size_t n = P_.n_real;
     {
         auto s = timers_.scope(Phase::Integrate);
-        save_step_start();
+        save_step_start_state();  // the rates are saved after the next evaluation, which replaces them
 #pragma omp parallel for schedule(static)
         for (std::size_t i = 0; i < n; ++i) {
-            P_.v.x[i] = v0_.x[i] + 0.5 * dt * a0_.x[i];
-            P_.v.y[i] = v0_.y[i] + 0.5 * dt * a0_.y[i];
-            P_.v.z[i] = v0_.z[i] + 0.5 * dt * a0_.z[i];
+            P_.v.x[i] = v0_.x[i] + 0.5 * dt * P_.acc.x[i];
+            P_.v.y[i] = v0_.y[i] + 0.5 * dt * P_.acc.y[i];
+            P_.v.z[i] = v0_.z[i] + 0.5 * dt * P_.acc.z[i];
         }
     }
     // The step-start rates again, with the half-kicked velocity (the viscous force and heating of that
@@ -39,7 +35,7 @@ void Propagator::step_leapfrog() {
     evaluate(0.0);
     {
         auto s = timers_.scope(Phase::Integrate);
-        copy_rates_as_step_start();
+        save_step_start_rates();
         predict(dt, true);  // x^{n+1} = x^n + dt v^{n+1/2}, v = v^{n+1/2}; rho, e, h, S by Euler
     }
     evaluate(dt);

@@ -133,12 +133,23 @@ double Propagator::stable_dt() const {
 }
 
 void Propagator::save_step_start() {
+    save_step_start_state();
+    save_step_start_rates();
+}
+
+void Propagator::save_step_start_rates() {
     const std::size_t n = P_.n_real;
-    copy_real(v0_, P_.v, n), copy_real(a0_, P_.acc, n);
+    copy_real(a0_, P_.acc, n), copy_real(drho0_, P_.drho, n), copy_real(de0_, P_.de, n);
+    copy_real(dS0_, P_.dS, n);
+    if (cfg_.sph.variable_h) copy_real(dh0_, P_.dh, n);
+}
+
+void Propagator::save_step_start_state() {
+    const std::size_t n = P_.n_real;
+    copy_real(v0_, P_.v, n);
     copy_real(rho0_, P_.rho, n), copy_real(e0_, P_.e, n), copy_real(epsp0_, P_.eps_p, n);
-    copy_real(drho0_, P_.drho, n), copy_real(de0_, P_.de, n);
-    copy_real(S0_, P_.S, n), copy_real(dS0_, P_.dS, n);
-    if (cfg_.sph.variable_h) copy_real(h0_, P_.h, n), copy_real(dh0_, P_.dh, n);
+    copy_real(S0_, P_.S, n);
+    if (cfg_.sph.variable_h) copy_real(h0_, P_.h, n);
     const YieldModel& ym = cfg_.material.yield;
     if (ym.kind != StrengthKind::JohnsonCook) return;
     if (pw_.size() != n) pw_.assign(n, 0.0), pw_eps_.assign(n, std::numeric_limits<double>::quiet_NaN());
@@ -153,13 +164,6 @@ YieldModel Propagator::return_model(std::size_t i) const {
     double L[9];
     for (int c = 0; c < 9; ++c) L[c] = P_.L.c[c][i];
     return ym.with_rate_factor(ym.rate_factor(effective_total_rate(L)));
-}
-
-void Propagator::copy_rates_as_step_start() {
-    const std::size_t n = P_.n_real;
-    copy_real(a0_, P_.acc, n), copy_real(drho0_, P_.drho, n), copy_real(de0_, P_.de, n);
-    copy_real(dS0_, P_.dS, n);
-    if (cfg_.sph.variable_h) copy_real(dh0_, P_.dh, n);
 }
 
 void Propagator::predict(double dt, bool half_kick) {

@@ -33,7 +33,7 @@ namespace fragsph {
 /// Time integration (sph.integrator); the values in the order of the key's words.
 enum class Integrator {
     PredictorCorrector,  ///< one evaluation a step: predict, evaluate, trapezoidal correction
-    Leapfrog,            ///< central differences (LS-DYNA's): kick, drift, stress update, forces, kick
+    Leapfrog,            ///< central differences for the motion (LS-DYNA's), two evaluations a step
 };
 
 struct PropagatorConfig {
@@ -105,9 +105,10 @@ private:
     void evaluate(double step_dt = 0.0);  ///< step_dt: the step being taken (0 at t = 0)
     bool lists_stale() const;  ///< true once particles may have crossed the skin since the last build
     void rebuild_lists();
-    void save_step_start();
+    void save_step_start();        ///< the state and the rates below
+    void save_step_start_state();  ///< v, rho, e, eps_p, S, h (and the hardening power cache)
+    void save_step_start_rates();  ///< a, drho, de, dS, dh: the corrector's first rates
     void predict(double dt, bool half_kick = false);
-    void copy_rates_as_step_start();  ///< the last evaluation's rates as the corrector's first
     void correct(double dt);
     void step_leapfrog();
     void fracture();
