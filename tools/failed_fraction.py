@@ -51,7 +51,7 @@ def main():
             sys.exit(f"failed_fraction.py: {st}: no {a.regime}-rate runs with a summary.json")
         data.append((n, st, by_v))
     data.sort()
-    print(f"| store | N | V [m/s]: failed fraction (largest fraction, runs) |")
+    print("| store | N | V [m/s]: failed fraction (largest fraction, runs) |")
     print("|---|---|---|")
     for n, st, by_v in data:
         cells = ", ".join(

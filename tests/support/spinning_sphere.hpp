@@ -8,6 +8,7 @@
 #include "solver/initial_state.hpp"
 #include "solver/propagator.hpp"
 #include "support/deck_run.hpp"
+#include "support/free_sphere.hpp"
 
 namespace fragsph::test {
 
@@ -20,9 +21,7 @@ struct MomentumDrift {
 
 inline MomentumDrift spinning_sphere_drift(const RunConfig& cfg, int steps) {
     Particles P = make_initial_state(cfg);
-    Vec3 c = Vec3::Zero();
-    for (std::size_t i = 0; i < P.n_real; ++i) c += P.r.get(i);
-    c /= static_cast<double>(P.n_real);
+    const Vec3 c = centroid(P);
     const Vec3 omega(2e5, -1e5, 3e4);
     for (std::size_t i = 0; i < P.n_real; ++i) P.v.set(i, Vec3(40, -25, 10) + omega.cross(P.r.get(i) - c));
     Propagator prop(cfg.prop, std::move(P));

@@ -21,6 +21,7 @@
 #include "solver/propagator.hpp"
 #include "solver/run_loop.hpp"
 #include "support/deck_run.hpp"
+#include "support/free_sphere.hpp"
 #include "support/spinning_sphere.hpp"
 
 using namespace fragsph;
@@ -72,9 +73,7 @@ std::vector<Vec3> breathing_positions(const std::string& scheme, const std::stri
         "", {"boundary.planes=[]", "body.diameter=2.4 mm", "fracture.model=none", "impact.velocity=0",
              "sph.scheme=" + scheme, "sph.integrator=" + integrator, "sph.cfl=" + std::to_string(cfl)});
     Particles P = make_initial_state(cfg);
-    Vec3 c = Vec3::Zero();
-    for (std::size_t i = 0; i < P.n_real; ++i) c += P.r.get(i);
-    c /= static_cast<double>(P.n_real);
+    const Vec3 c = test::centroid(P);
     for (std::size_t i = 0; i < P.n_real; ++i) P.v.set(i, 2e3 * (P.r.get(i) - c));
     Propagator prop(cfg.prop, std::move(P));
     while (prop.time() + prop.dt() <= t) prop.step();

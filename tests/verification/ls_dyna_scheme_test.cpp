@@ -15,6 +15,7 @@
 #include "solver/propagator.hpp"
 #include "solver/run_loop.hpp"
 #include "support/deck_run.hpp"
+#include "support/free_sphere.hpp"
 
 using namespace fragsph;
 
@@ -49,9 +50,7 @@ TEST(LsDynaScheme, SmoothingLengthFollowsTheDensity) {
         test::config_from("", {"boundary.planes=[]", "body.diameter=2.4 mm", "sph.smoothing=variable",
                                "fracture.model=none", "impact.velocity=0"});
     Particles P = make_initial_state(cfg);
-    Vec3 c = Vec3::Zero();
-    for (std::size_t i = 0; i < P.n_real; ++i) c += P.r.get(i);
-    c /= static_cast<double>(P.n_real);
+    const Vec3 c = test::centroid(P);
     const double eps = 5e4;  // 1/s: 60 m/s at the surface
     for (std::size_t i = 0; i < P.n_real; ++i) P.v.set(i, eps * (P.r.get(i) - c));
     Propagator prop(cfg.prop, std::move(P));
@@ -83,9 +82,7 @@ TEST(RateMeasure, TotalRateScalesEachReturnByTheVelocityGradient) {
             test::config_from("", {"boundary.planes=[]", "body.diameter=2.4 mm", "fracture.model=none",
                                    "impact.velocity=0", "material.rate=" + measure});
         Particles P = make_initial_state(cfg);
-        Vec3 c = Vec3::Zero();
-        for (std::size_t i = 0; i < P.n_real; ++i) c += P.r.get(i);
-        c /= static_cast<double>(P.n_real);
+        const Vec3 c = test::centroid(P);
         const double eps = 2e4;  // 1/s
         for (std::size_t i = 0; i < P.n_real; ++i) {
             const Vec3 d = P.r.get(i) - c;
