@@ -132,14 +132,15 @@ def mark_unresolved(ax, rows, g, y):
 def fig3(rep, outdir):
     fit = rep.get("fit", {}).get("methods", {}).get("paper")
     if not fit or not fit.get("ok"):
-        print("fig3 skipped: the study has no scaling fit (needs >= 3 sizes and every V_c)")
+        print("fig3 skipped: the study has no scaling fit (needs >= 3 sizes in each regime)")
         return
     vinf = fit["vc_inf"]
     fig, ax = plt.subplots(figsize=(5, 4))
-    N = np.array([row["N"] for row in rep["table2"]], dtype=float)
     for r in rep["study"]["regimes"]:
         col = "vc_" + r
-        vc = np.array([row[col] for row in rep["table2"]])
+        rows = [row for row in rep["table2"] if col in row]  # a regime may miss some sizes
+        N = np.array([row["N"] for row in rows], dtype=float)
+        vc = np.array([row[col] for row in rows])
         m, c, lab = style(r)
         ax.loglog(N, vc**2 - vinf**2, m, color=c, mfc=c if r == "high" else "none", label=lab)
         reg = fit["regimes"][col]
@@ -149,7 +150,7 @@ def fig3(rep, outdir):
         y = vc**2 - vinf**2
         a = np.exp(np.mean(np.log(y) + lam * np.log(N)))
         ax.loglog(nn, a * nn**-lam, "-" if r == "high" else "--", color=c)
-        mark_unresolved(ax, rep["table2"], r, lambda row: row[col] ** 2 - vinf**2)
+        mark_unresolved(ax, rows, r, lambda row: row[col] ** 2 - vinf**2)
     ax.set_xlabel(r"number of particles $N_{tot}$")
     ax.set_ylabel(r"$V_c^2 - V_c^2(\infty)$ (km/s)$^2$")
     ax.set_title(rf"$V_c(\infty)$ = {vinf:.3f} km/s, $\nu$ = {fit['nu']:.3f} $\pm$ {fit['nu_err']:.3f}")
@@ -199,7 +200,8 @@ def fig3_merged(srcs, outdir, fragsph, compare, compare_label):
     dup = sorted({int(a["N"]) for a, b in zip(rows, rows[1:]) if a["N"] == b["N"]})
     if dup:
         raise SystemExit(f"--fig3: N = {dup} appears in more than one source")
-    regimes = [c[3:] for c in ("vc_high", "vc_low") if all(c in r for r in rows)]
+    # A regime is a column if any size has it; a size it was not measured at has empty cells there.
+    regimes = [c[3:] for c in ("vc_high", "vc_low") if any(c in r for r in rows)]
     cols = ["N", "D_mm"] + [c for g in regimes for c in ("vc_" + g, "vc_" + g + "_err", "vc_" + g + "_resolved")]
     os.makedirs(outdir, exist_ok=True)
     table = os.path.join(outdir, "table2.csv")
@@ -207,8 +209,13 @@ def fig3_merged(srcs, outdir, fragsph, compare, compare_label):
         w = csv.writer(f, lineterminator="\n")
         w.writerow(cols)
         for r in rows:
-            w.writerow([int(r["N"]) if c == "N" else int(r.get(c, 1)) if c.endswith("_resolved") else r.get(c, "")
-                        for c in cols])
+            def cell(c):
+                if c == "N":
+                    return int(r["N"])
+                if c.endswith("_resolved"):
+                    return int(r.get(c, 1)) if c[: -len("_resolved")] in r else ""
+                return r.get(c, "")
+            w.writerow([cell(c) for c in cols])
     fit = run_fit(fragsph, table)
     with open(os.path.join(outdir, "fit.json"), "w") as f:
         json.dump(fit, f, indent=2)
@@ -230,11 +237,12 @@ def fig3_merged(srcs, outdir, fragsph, compare, compare_label):
 
     for g in regimes:
         m, c, lab = style(g)
-        N = np.array([r["N"] for r in rows])
-        ax.errorbar(N, [r["vc_" + g] for r in rows], yerr=[r.get("vc_" + g + "_err", 0.0) for r in rows],
+        own = [r for r in rows if "vc_" + g in r]
+        N = np.array([r["N"] for r in own])
+        ax.errorbar(N, [r["vc_" + g] for r in own], yerr=[r.get("vc_" + g + "_err", 0.0) for r in own],
                     fmt=m, color=c, mfc=c if g == "high" else "none", capsize=3, label="fragsph, " + lab)
         curve(fit, g, color=c, lw=1, ls="-" if g == "high" else "--")
-        mark_unresolved(ax, rows, g, lambda row: row["vc_" + g])
+        mark_unresolved(ax, own, g, lambda row: row["vc_" + g])
         if ref:
             ax.plot([r["N"] for r in ref], [r["vc_" + g] for r in ref], m, color="0.5",
                     mfc="0.5" if g == "high" else "none", label=f"{compare_label}, {g}")

@@ -38,10 +38,12 @@ Line fit_line(const std::vector<double>& x, const std::vector<double>& y) {
     return L;
 }
 
-/// The log-log line of one regime at a trial V_inf (infinite residual when V_inf >= some V_c).
+/// The log-log line of one regime at a trial V_inf (infinite residual when V_inf >= some V_c). A NaN V_c
+/// is a size this regime was not measured at.
 Line regime_line(const std::vector<double>& N, const std::vector<double>& vc, double vinf) {
     std::vector<double> x, y;
     for (std::size_t i = 0; i < N.size(); ++i) {
+        if (std::isnan(vc[i])) continue;
         const double d = vc[i] * vc[i] - vinf * vinf;
         if (d <= 0) return Line{0, 0, INFINITY, 0, false};
         x.push_back(std::log(N[i])), y.push_back(std::log(d));
@@ -81,7 +83,8 @@ double minimise(F&& f, double hi) {
 double min_vc(const std::vector<RegimeSeries>& regimes) {
     double m = INFINITY;
     for (const auto& r : regimes)
-        for (double v : r.vc) m = std::min(m, v);
+        for (double v : r.vc)
+            if (!std::isnan(v)) m = std::min(m, v);
     return m;
 }
 
@@ -132,6 +135,7 @@ ScalingFit nlls_once(const std::vector<double>& N, const std::vector<RegimeSerie
     std::vector<std::size_t> reg;
     for (std::size_t r = 0; r < R; ++r)
         for (std::size_t i = 0; i < N.size(); ++i) {
+            if (std::isnan(regimes[r].vc[i])) continue;  // not measured at this size
             n_.push_back(N[i]);
             y.push_back(regimes[r].vc[i] * regimes[r].vc[i]);
             const double e = i < regimes[r].err.size() ? regimes[r].err[i] : 0.0;
@@ -236,11 +240,16 @@ bool enough(const std::vector<double>& N, const std::vector<RegimeSeries>& regim
         f.ok = false, f.note = "need at least 3 sizes and one regime";
         return false;
     }
-    for (const auto& r : regimes)
+    for (const auto& r : regimes) {
         if (r.vc.size() != N.size()) {
             f.ok = false, f.note = "regime " + r.name + " does not have one V_c per N";
             return false;
         }
+        if (std::count_if(r.vc.begin(), r.vc.end(), [](double v) { return !std::isnan(v); }) < 3) {
+            f.ok = false, f.note = "regime " + r.name + " has fewer than 3 sizes";
+            return false;
+        }
+    }
     return true;
 }
 

@@ -19,7 +19,7 @@ namespace fragsph {
 
 struct RegimeSeries {
     std::string name;         ///< e.g. "vc_high"
-    std::vector<double> vc;   ///< critical velocity at each N
+    std::vector<double> vc;   ///< critical velocity at each N; NaN where this regime was not measured
     std::vector<double> err;  ///< its uncertainty (empty or zeros: unweighted)
 };
 
@@ -39,7 +39,7 @@ struct ScalingFit {
     std::string note;
 };
 
-/// The paper's procedure. Needs at least 3 sizes per regime.
+/// The paper's procedure. Needs at least 3 sizes per regime (a regime's NaN sizes are left out of its line).
 ScalingFit fit_paper(const std::vector<double>& N, const std::vector<RegimeSeries>& regimes,
                      int bootstrap = 200, std::uint64_t seed = 7);
 

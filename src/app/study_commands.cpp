@@ -8,6 +8,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <limits>
 #include <sstream>
 #include <thread>
 
@@ -174,10 +175,17 @@ int fit_command(const FitOptions& o) {
                                                 cols[kk], c));
                 return v;
             };
+            // An empty V_c cell: this regime was not measured at this size (its error and flag empty too).
+            auto measured = [&](std::size_t r) {
+                const std::size_t k = static_cast<std::size_t>(vcol[r]);
+                return k < f.size() && !f[k].empty();
+            };
             const double n = num(ncol);
-            bool unresolved = false;
+            bool unresolved = false, any = false;
+            for (std::size_t r = 0; r < names.size(); ++r) any = any || measured(r);
+            if (!any) throw DeckError(fmt::format("{}:{}: no V_c in this row", csv_path, lineno));
             for (std::size_t r = 0; r < names.size(); ++r)
-                if (rcol[r] >= 0 && num(rcol[r]) == 0.0) {
+                if (measured(r) && rcol[r] >= 0 && num(rcol[r]) == 0.0) {
                     unresolved = true;
                     fmt::print(stderr, "fragsph fit: warning: {} at N = {:.0f} is not resolved ({}:{}){}\n",
                                names[r], n, csv_path, lineno,
@@ -189,8 +197,9 @@ int fit_command(const FitOptions& o) {
             }
             N.push_back(n);
             for (std::size_t r = 0; r < names.size(); ++r) {
-                vc[r].push_back(num(vcol[r]));
-                err[r].push_back(ecol[r] >= 0 ? num(ecol[r]) : 0.0);
+                const bool m = measured(r);
+                vc[r].push_back(m ? num(vcol[r]) : std::numeric_limits<double>::quiet_NaN());
+                err[r].push_back(m && ecol[r] >= 0 ? num(ecol[r]) : 0.0);
             }
         }
         const nlohmann::json fit = fit_json(N, names, vc, err);

@@ -68,3 +68,30 @@ TEST(ScalingFit, RefusesTooFewSizes) {
     const ScalingFit f = fit_paper({1000, 2000}, {{"a", {1.0, 0.9}, {}}});
     EXPECT_FALSE(f.ok);
 }
+
+// A size one regime was not measured at (NaN) leaves that regime's own line to its other sizes and the other
+// regime's as it was: each regime's own V_inf and nu equal those of a fit to what it has (to 1e-8: the search
+// grid spans (0, min V_c) over all regimes, so it is not the single fit's grid).
+TEST(ScalingFit, ARegimeMissingASizeIsFittedOnTheSizesItHas) {
+    const double nan = std::nan("");
+    std::vector<RegimeSeries> ragged = kTable2;
+    ragged[1].vc.back() = nan, ragged[1].err.back() = 0.0;
+    const ScalingFit f = fit_paper(kN, ragged, 0);
+    ASSERT_TRUE(f.ok) << f.note;
+    const std::vector<double> n4(kN.begin(), kN.end() - 1);
+    RegimeSeries low4 = kTable2[1];
+    low4.vc.pop_back(), low4.err.pop_back();
+    const ScalingFit low = fit_paper(n4, {low4}, 0), high = fit_paper(kN, {kTable2[0]}, 0);
+    EXPECT_NEAR(f.regimes[0].vc_inf, high.regimes[0].vc_inf, 1e-8);
+    EXPECT_NEAR(f.regimes[0].nu, high.regimes[0].nu, 1e-8);
+    EXPECT_NEAR(f.regimes[1].vc_inf, low.regimes[0].vc_inf, 1e-8);
+    EXPECT_NEAR(f.regimes[1].nu, low.regimes[0].nu, 1e-8);
+    EXPECT_GT(f.vc_inf, 0.0);
+    EXPECT_LT(f.vc_inf, 0.494);
+    const ScalingFit g = fit_nlls(kN, ragged, 0);
+    ASSERT_TRUE(g.ok) << g.note;
+    EXPECT_NEAR(g.vc_inf, fit_nlls(kN, kTable2, 0).vc_inf, 0.01);
+    // Two sizes left are too few for a line.
+    ragged[1].vc[3] = nan, ragged[1].vc[2] = nan;
+    EXPECT_FALSE(fit_paper(kN, ragged, 0).ok);
+}

@@ -34,3 +34,22 @@ cmp -s "$d/plain.json" "$d/res.json" || fail "a resolved column alone changes th
 cmp -s "$d/plain.json" "$d/excl.json" && fail "--exclude-unresolved kept the unresolved row"
 grep -q "A' \[km^2/s^2\]" <<< "$("$bin" fit "$table" --format text)" || fail "--format text has no A' column with units"
 echo "unresolved row: warned, and excluded with --exclude-unresolved; --format text"
+# A size measured in one regime only: empty cells in the other; each regime is fitted on the sizes it has.
+awk -F, 'BEGIN{OFS=","} NR==6{$5=""; $6=""} {print}' "$table" > "$d/ragged.csv"
+"$bin" fit "$d/ragged.csv" > "$d/ragged.json" || fail "a table with an empty low-rate cell was refused"
+cut -d, -f1-4 "$table" > "$d/high.csv"
+"$bin" fit "$d/high.csv" > "$d/high.json"
+py=$(command -v python3)
+"$py" - "$d/ragged.json" "$d/high.json" <<'PY' || fail "the ragged table's high-rate fit differs from the high rate alone"
+import json, sys
+r, h = (json.load(open(p))["methods"]["paper"]["regimes"]["vc_high"] for p in sys.argv[1:])
+# To 1e-8: the V_inf search spans (0, min V_c) over both regimes, not the high rate's alone.
+sys.exit(0 if abs(r["vc_inf"] - h["vc_inf"]) < 1e-8 and abs(r["nu"] - h["nu"]) < 1e-8 else 1)
+PY
+awk -F, 'BEGIN{OFS=","} NR==6{$3=""; $4=""; $5=""; $6=""} {print}' "$table" > "$d/empty.csv"
+set +e
+"$bin" fit "$d/empty.csv" > /dev/null 2> "$d/err2.txt"
+rc=$?
+set -e
+[ "$rc" -eq 2 ] && grep -q "empty.csv:6: no V_c in this row" "$d/err2.txt" || fail "a row without V_c: exit $rc, $(cat "$d/err2.txt")"
+echo "ragged table: each regime on its own sizes; a row without V_c refused"
