@@ -6,7 +6,9 @@
  *  lacks it); the plain ones run the best level. Run: build/bench/kernels_bench [--benchmark_filter=...]. */
 #include <benchmark/benchmark.h>
 
+#include <algorithm>
 #include <string>
+#include <vector>
 
 #include "analysis/fragments.hpp"
 #include "core/cell_grid.hpp"
@@ -17,6 +19,7 @@
 #include "io/deck_schema.hpp"
 #include "physics/constitutive.hpp"
 #include "physics/fracture.hpp"
+#include "physics/pair_terms.hpp"
 #include "physics/sph_passes.hpp"
 #include "physics/strength.hpp"
 #include "solver/initial_state.hpp"
@@ -136,6 +139,82 @@ static void BM_ForcePassCachedRecords(benchmark::State& st) {
     per_particle(st, n);
 }
 BENCHMARK(BM_ForcePassCachedRecords)->Unit(benchmark::kMillisecond);
+
+/// Diagnostic: pass 2 with each pair evaluated once (the performance issue's pair-once lever), as a plain
+/// serial scalar loop over half lists (j > i, and every ghost pair) built once outside the timing: the
+/// stress term (T_i + T_j) g and Monaghan's viscosity of the pair, added to i and, with the opposite sign
+/// and i's volume and mass, to j. It has no fixed reduction order and no lanes, so it is the best case
+/// of that scheme's arithmetic on one thread, to set against BM_ForcePass (per side, in lanes); results
+/// are not compared (docs/performance.md, "Each pair once, measured").
+static void BM_ForcePassPairOnce(benchmark::State& st) {
+    State& s = state();
+    Particles P = s.prop.particles();
+    const SphParams& sp = s.cfg.prop.sph;
+    PassWorkspace ws;
+    gradient_pass(P, s.prop.neighbors(), sp, ws);
+    Field mu;
+    force_pass(P, sp, ws, mu, 0.0, best_isa());  // fills the records
+    const std::size_t n = P.n_real;
+    std::vector<std::size_t> off{0};
+    std::vector<double> hf;
+    std::vector<std::uint32_t> hj;
+    for (std::size_t i = 0; i < n; ++i) {
+        const auto [pf, pj, np] = ws.pairs(i);
+        for (std::uint32_t t = 0; t < np; ++t)
+            if (pj[t] >= n || pj[t] > i) hf.push_back(pf[t]), hj.push_back(pj[t]);
+        off.push_back(hf.size());
+    }
+    const ForceNode* R = ws.force.data();
+    const double h = sp.kernel.h, eta2 = sp.av_eta * sp.av_eta * h * h;
+    std::vector<double> fs(3 * n), fv(3 * n), heat(n), mux(n);
+    for (auto _ : st) {
+        std::fill(fs.begin(), fs.end(), 0.0), std::fill(fv.begin(), fv.end(), 0.0);
+        std::fill(heat.begin(), heat.end(), 0.0), std::fill(mux.begin(), mux.end(), 0.0);
+        for (std::size_t i = 0; i < n; ++i) {
+            const ForceNode& a = R[i];
+            double sx = 0, sy = 0, sz = 0, vx = 0, vy = 0, vz = 0, q = 0, m = 0;
+            for (std::size_t t = off[i]; t < off[i + 1]; ++t) {
+                const std::uint32_t j = hj[t];
+                const ForceNode& b = R[j];
+                const double dx = a.x - b.x, dy = a.y - b.y, dz = a.z - b.z, f = hf[t];
+                const double gx = dx * f, gy = dy * f, gz = dz * f;
+                double Fx = 0, Fy = 0, Fz = 0;
+                add_stress_pair(a.T, b.T, 1.0, gx, gy, gz, Fx, Fy, Fz);
+                sx += b.vol * Fx, sy += b.vol * Fy, sz += b.vol * Fz;
+                const double dvx = a.vx - b.vx, dvy = a.vy - b.vy, dvz = a.vz - b.vz;
+                const double vr = dvx * dx + dvy * dy + dvz * dz;
+                double Pi = 0.0, w = 0.0, mu_pair = 0.0;
+                if (vr < 0.0) {
+                    const auto [mu_ij, Pij] =
+                        monaghan_viscosity(h, eta2, sp.av_alpha, sp.av_beta, vr, dx * dx + dy * dy + dz * dz,
+                                           a.cs, b.cs, a.rho, b.rho, 1.0);
+                    Pi = Pij, w = 0.5 * Pij * (dvx * gx + dvy * gy + dvz * gz);
+                    mu_pair = -mu_ij, m = std::max(m, mu_pair);
+                    vx += b.mass * Pi * gx, vy += b.mass * Pi * gy, vz += b.mass * Pi * gz, q += b.mass * w;
+                }
+                if (j < n) {  // the pair's other side
+                    fs[3 * j] -= a.vol * Fx, fs[3 * j + 1] -= a.vol * Fy, fs[3 * j + 2] -= a.vol * Fz;
+                    fv[3 * j] -= a.mass * Pi * gx, fv[3 * j + 1] -= a.mass * Pi * gy;
+                    fv[3 * j + 2] -= a.mass * Pi * gz;
+                    heat[j] += a.mass * w;
+                    mux[j] = std::max(mux[j], mu_pair);
+                }
+            }
+            fs[3 * i] += sx, fs[3 * i + 1] += sy, fs[3 * i + 2] += sz;
+            fv[3 * i] += vx, fv[3 * i + 1] += vy, fv[3 * i + 2] += vz;
+            heat[i] += q, mux[i] = std::max(mux[i], m);
+        }
+        for (std::size_t i = 0; i < n; ++i) {
+            const double r = 1.0 / R[i].rho;
+            P.acc.x[i] = fs[3 * i] * r - fv[3 * i], P.acc.y[i] = fs[3 * i + 1] * r - fv[3 * i + 1];
+            P.acc.z[i] = fs[3 * i + 2] * r - fv[3 * i + 2], P.de[i] = heat[i];
+        }
+        benchmark::DoNotOptimize(P.acc.x.data());
+    }
+    st.counters["pairs_per_particle"] = static_cast<double>(hf.size()) / static_cast<double>(n);
+    per_particle(st, n);
+}
+BENCHMARK(BM_ForcePassPairOnce)->Unit(benchmark::kMillisecond);
 
 static void BM_ConstitutiveAndFracture(benchmark::State& st) {
     State& s = state();
