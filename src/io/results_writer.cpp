@@ -41,6 +41,14 @@ nlohmann::json summary_json(const RunResult& r, const RunConfig& cfg) {
     j["wall_seconds"] = r.wall_seconds;
     const double ps = static_cast<double>(r.n_particles) * static_cast<double>(r.steps);
     j["particle_steps_per_second"] = r.wall_seconds > 0.0 ? ps / r.wall_seconds : 0.0;
+    // Rate evaluations (neighbour pass pairs): one a step, two with the leapfrog, so the two integrators'
+    // throughput compares per evaluation; the evaluation at t = 0 is not counted.
+    const long evals = r.steps * (cfg.prop.integrator == Integrator::Leapfrog ? 2 : 1);
+    j["evaluations"] = evals;
+    j["particle_evaluations_per_second"] =
+        r.wall_seconds > 0.0
+            ? static_cast<double>(r.n_particles) * static_cast<double>(evals) / r.wall_seconds
+            : 0.0;
     j["n_fragments"] = r.census.n_fragments;
     j["largest_fraction"] = r.census.largest_fraction;
     j["m2_over_m1"] = r.census.m2_over_m1;

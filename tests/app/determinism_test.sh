@@ -33,3 +33,10 @@ lf=("${lsd[@]}" --set sph.integrator=leapfrog --set sph.cfl=0.9)
 cmp "$d/f1/fragments.csv" "$d/f2/fragments.csv"
 cmp "$d/f1/census.csv" "$d/f2/census.csv"
 echo "sph.integrator = leapfrog: fragments.csv identical ($(wc -l < "$d/f1/fragments.csv") lines)"
+# summary.json counts the evaluations: two a step with the leapfrog, one with the predictor-corrector.
+num() { grep -o "\"$1\": [0-9]*" "$2" | grep -o '[0-9]*$'; }
+[ "$(num evaluations "$d/f1/summary.json")" -eq $((2 * $(num steps "$d/f1/summary.json"))) ] \
+  || { echo "leapfrog: evaluations is not twice the steps"; exit 1; }
+[ "$(num evaluations "$d/l1/summary.json")" -eq "$(num steps "$d/l1/summary.json")" ] \
+  || { echo "predictor-corrector: evaluations is not the steps"; exit 1; }
+echo "summary.json: $(num evaluations "$d/f1/summary.json") evaluations for $(num steps "$d/f1/summary.json") leapfrog steps"
