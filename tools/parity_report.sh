@@ -17,13 +17,15 @@ for d in "$r"/D*/; do
   [ -f "$d/study.json" ] && args+=("$(basename "$d")=$d")
 done
 $py tools/parity_table.py "${args[@]}" > "$r/ablation.md"
-# LS-DYNA's scheme, one store per size: at N = 17269 the row once it is collected, else its core (two
-# members), else the first look (one member); then N = 35825's first look.
+# LS-DYNA's scheme, one store per size: at N = 17269 the row once it is collected (the leapfrog's, 8
+# members, LS-DYNA's central differences at TSSFAC 0.9: docs/parity.md, "Time integration"; else the
+# predictor-corrector's), else its core (two members), else the first look (one member); then N = 35825's
+# first look.
 sizes=()
 for n in D3mm-ls-dyna D4mm-ls-dyna D5mm-ls-dyna; do
   [ -f "$r/$n/table2.csv" ] && sizes+=("$r/$n/table2.csv")
 done
-for n in D6.35mm-ls-dyna-row D6.35mm-ls-dyna-core D6.35mm-ls-dyna; do
+for n in D6.35mm-ls-dyna-leapfrog-row D6.35mm-ls-dyna-row D6.35mm-ls-dyna-core D6.35mm-ls-dyna; do
   if [ -f "$r/$n/table2.csv" ]; then sizes+=("$r/$n/table2.csv"); break; fi
 done
 [ -f "$r/D8.1mm-ls-dyna/table2.csv" ] && sizes+=("$r/D8.1mm-ls-dyna/table2.csv")
