@@ -4,6 +4,7 @@
 #pragma once
 
 #include <cstdint>
+#include <numbers>
 #include <string>
 #include <vector>
 
@@ -24,6 +25,9 @@ struct StudyConfig {
     double refine_to = 0.0;                 ///< [m/s] refine around each M_avr peak to this spacing (0: off)
     int members = 12;
     std::uint64_t seed = 1;
+    /// [rad] members' lattice rotations about z are drawn from [0, max_rotation): the cubic lattice's
+    /// whole quarter turn by default, or small perturbations of one orientation
+    double max_rotation = 0.5 * std::numbers::pi;
     std::vector<double> links{1.5};  ///< link lengths in lattice periods; the first is the run's own
     int threads = 1;                 ///< OpenMP threads per run
     int bootstrap = 1000;

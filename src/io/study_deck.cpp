@@ -9,6 +9,7 @@
 #include <filesystem>
 #include <fstream>
 #include <map>
+#include <numbers>
 #include <set>
 #include <sstream>
 
@@ -59,7 +60,7 @@ struct Reader {
 
 void check_keys(const toml::table& t, const std::string& path) {
     static const std::map<std::string, std::set<std::string>> allowed = {
-        {"study", {"base", "out", "members", "seed", "threads", "links", "bootstrap"}},
+        {"study", {"base", "out", "members", "seed", "max_rotation", "threads", "links", "bootstrap"}},
         {"sizes", {"diameters", "N"}},
         {"regimes", {"eps0", "names"}},
         {"velocities", {"list", "K", "from", "to", "step", "refine_to"}},
@@ -123,6 +124,11 @@ StudyConfig read_study_deck(const std::string& path, const std::string* base_tex
     sc.threads = static_cast<int>(r.get<std::int64_t>("study.threads", 1));
     sc.bootstrap = static_cast<int>(r.get<std::int64_t>("study.bootstrap", 1000));
     if (sc.members < 1) r.fail(t.at_path("study.members").node(), "study.members", "must be >= 1");
+    if (const toml::node* mr = t.at_path("study.max_rotation").node()) {
+        sc.max_rotation = r.quantity(*mr, "study.max_rotation", Dim::Angle);
+        if (!(sc.max_rotation > 0.0 && sc.max_rotation <= 0.5 * std::numbers::pi * (1 + 1e-12)))
+            r.fail(mr, "study.max_rotation", "must be in (0, 90] deg");
+    }
     if (auto links = r.quantities("study.links", Dim::None); !links.empty()) sc.links = links;
     for (double l : sc.links)
         if (!(l >= 0.5 && l <= 10))

@@ -18,9 +18,13 @@ std::string hash_hex(const std::string& text) {
     return fmt::format("{:016x}", h);
 }
 
-double member_rotation(std::uint64_t seed, int member) {
+double member_rotation(std::uint64_t seed, int member, double max_rotation) {
     std::mt19937_64 rng(seed * 1000003ULL + static_cast<std::uint64_t>(member));
-    return static_cast<double>(rng() >> 11) * 0x1.0p-53 * 0.5 * std::numbers::pi;
+    const double quarter = 0.5 * std::numbers::pi;
+    const double r = static_cast<double>(rng() >> 11) * 0x1.0p-53 * quarter;
+    // A quarter turn (written as 90 deg too, within rounding) keeps the draws, and so the run keys, of the
+    // stores made before the range could be chosen.
+    return std::abs(max_rotation - quarter) <= 1e-12 * quarter ? r : r * (max_rotation / quarter);
 }
 
 std::vector<Series> plan_series(const StudyConfig& sc, double lattice) {
@@ -47,7 +51,8 @@ std::vector<RunSpec> plan_runs(const StudyConfig& sc, const Series& s, std::size
     std::vector<RunSpec> out;
     for (int j = 0; j < sc.members; ++j) {
         RunSpec r;
-        r.series = series_index, r.velocity = v, r.member = j, r.rotation = member_rotation(sc.seed, j);
+        r.series = series_index, r.velocity = v, r.member = j,
+        r.rotation = member_rotation(sc.seed, j, sc.max_rotation);
         r.overrides = sc.sets;
         for (std::string o :
              {fmt::format("body.shape=sphere"), fmt::format("body.diameter={}", s.diameter),

@@ -4,6 +4,7 @@
 
 #include <fmt/format.h>
 #include <cmath>
+#include <numbers>
 
 #include "analysis/scaling_fit.hpp"
 
@@ -46,6 +47,8 @@ nlohmann::json study_report(const StudyConfig& sc, const std::vector<SeriesData>
                     {"links", sc.links},          {"eps0", sc.eps0},
                     {"regimes", sc.regime_names}, {"refine_to", sc.refine_to},
                     {"bootstrap", sc.bootstrap}};
+    if (sc.max_rotation != StudyConfig{}.max_rotation)
+        rep["study"]["max_rotation_deg"] = sc.max_rotation * 180.0 / std::numbers::pi;
     const Bootstrap bs{sc.bootstrap, sc.seed};
     const auto grid = log_grid();
     for (const auto& sd : data) {

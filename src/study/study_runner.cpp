@@ -7,6 +7,7 @@
 #include <chrono>
 #include <filesystem>
 #include <map>
+#include <numbers>
 #include <set>
 
 #include "io/atomic_file.hpp"
@@ -128,8 +129,10 @@ void print_study_plan(const StudyConfig& sc) {
     }
     fmt::print("velocities [km/s]:");
     for (double v : sc.velocities) fmt::print(" {:g}", v / 1e3);
-    fmt::print("\nmembers {}; round 1: {} runs, {} of them already in {}\n", sc.members, runs, stored,
-               sc.out_dir);
+    fmt::print(
+        "\nmembers {} (lattice rotated about z by [0, {:g}) deg); round 1: {} runs, {} of them already in "
+        "{}\n",
+        sc.members, sc.max_rotation * 180.0 / std::numbers::pi, runs, stored, sc.out_dir);
     if (sc.refine_to > 0.0)
         fmt::print(
             "then refinement rounds down to {:g} m/s around each M_avr peak and where the largest fragment "

@@ -20,6 +20,18 @@ TEST(StudyPlan, MembersAreReproducibleAndDistinct) {
     }
 }
 
+// A narrower range scales each member's draw, and the quarter turn (also written as 90 deg) keeps the
+// draws of the stores made before the range could be chosen, bit for bit.
+TEST(StudyPlan, MaxRotationScalesTheDrawsAndKeepsTheQuarterTurn) {
+    const double q = 0.5 * std::numbers::pi, five = 5.0 * std::numbers::pi / 180.0;
+    for (int j = 0; j < 20; ++j) {
+        EXPECT_EQ(member_rotation(1, j, q), member_rotation(1, j));
+        EXPECT_EQ(member_rotation(1, j, 90.0 * (std::numbers::pi / 180.0)), member_rotation(1, j));
+        EXPECT_DOUBLE_EQ(member_rotation(1, j, five), member_rotation(1, j) * (five / q));
+        EXPECT_LT(member_rotation(1, j, five), five);
+    }
+}
+
 TEST(StudyPlan, RunsCarryTheirAxesAndStableKeys) {
     StudyConfig sc;
     sc.base_deck_text = default_deck_text();

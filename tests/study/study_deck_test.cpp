@@ -5,6 +5,7 @@
 
 #include <filesystem>
 #include <fstream>
+#include <numbers>
 
 #include "io/deck.hpp"
 #include "io/study_deck.hpp"
@@ -80,4 +81,22 @@ TEST(StudyDeck, ABadDeckNamesItsLineAndKey) {
     const std::string e2 = error_of(bad_set);
     fs::remove(bad_set);
     EXPECT_NE(e2.find("unknown key"), std::string::npos) << e2;
+}
+
+// study.max_rotation narrows the members' rotations to small perturbations of one orientation; outside
+// (0, 90] deg, or without an angle unit that parses, the deck is refused naming the key.
+TEST(StudyDeck, MaxRotationIsAnAngleUpToAQuarterTurn) {
+    const std::string base = "[sizes]\ndiameters = [\"1 mm\"]\n[velocities]\nlist = [500.0]\n";
+    const std::string ok = write_deck("rot", "[study]\nmax_rotation = \"5 deg\"\n" + base);
+    const StudyConfig sc = read_study_deck(ok);
+    fs::remove(ok);
+    EXPECT_NEAR(sc.max_rotation, 5.0 * std::numbers::pi / 180.0, 1e-15);
+    EXPECT_DOUBLE_EQ(StudyConfig{}.max_rotation, 0.5 * std::numbers::pi);
+    for (const char* bad : {"\"0 deg\"", "\"91 deg\"", "\"-5 deg\"", "\"5 m\""}) {
+        const std::string p =
+            write_deck("badrot", std::string("[study]\nmax_rotation = ") + bad + "\n" + base);
+        const std::string e = error_of(p);
+        fs::remove(p);
+        EXPECT_NE(e.find("study.max_rotation"), std::string::npos) << bad << ": " << e;
+    }
 }
