@@ -1,0 +1,32 @@
+#!/usr/bin/env bash
+# tools/member_breakup.py on a made-up store: two members, rotations 0.1 and 0.05 rad (5.73 and 2.86 deg).
+# Member 0's largest fraction goes 0.8 -> 0.4 between 0.60 and 0.70 km/s: by hand it crosses 1/2 at
+# 0.60 + 0.10 x (0.8 - 0.5) / (0.8 - 0.4) = 0.675 km/s. Member 1 stays above 1/2 (> 0.700). An
+# interrupted run is left out.
+#   member_breakup_test.sh SOURCE_DIR
+set -euo pipefail
+src=$1
+d=$(mktemp -d)
+trap 'rm -rf "$d"' EXIT
+fail() { echo "member_breakup_test: $*"; exit 1; }
+run() {  # member velocity largest rotation [stop]
+  local r="$d/s/runs/D_high_v$2.0_m0$1_x"
+  mkdir -p "$r"
+  printf '{"largest_fraction": %s, "stop_reason": "%s"}\n' "$3" "${5:-census settled}" > "$r/summary.json"
+  printf '[body]\nshape = "sphere"\nrotation = %s  # rad\n\n[sph]\nrotation = 9\n' "$4" > "$r/deck.toml"
+}
+run 0 600 0.8 0.1
+run 0 700 0.4 0.1
+run 1 600 0.9 0.05
+run 1 700 0.6 0.05
+run 1 800 0.1 0.05 interrupted
+out=$(python3 "$src/tools/member_breakup.py" "$d/s")
+echo "$out"
+grep -q '^| high | 0 | 5.73 | 2 | 0.675 |$' <<< "$out" || fail "member 0's crossing"
+grep -q '^| high | 1 | 2.86 | 2 | > 0.700 |$' <<< "$out" || fail "member 1 unbroken (the interrupted run left out)"
+grep -q '^| high | mean of 1 | | | 0.675 ± 0.000 |$' <<< "$out" || fail "the mean"
+set +e
+python3 "$src/tools/member_breakup.py" "$d/none" > /dev/null 2> "$d/err"; rc=$?
+set -e
+[ "$rc" = 1 ] && grep -q "no finished study runs" "$d/err" || fail "empty store: exit $rc $(cat "$d/err")"
+echo "member_breakup.py: crossings as computed by hand"
