@@ -5,7 +5,10 @@
 #                               N = 1839 study (tools/parity_table.py);
 #   results/parity/table2.csv   LS-DYNA's scheme over the sizes run so far, in the layout `fragsph fit`
 #                               reads, with fit.json, fig3 and vc_vs_N beside the paper's Table 2
-#                               (tests/study/table2.csv), by tools/plot.py --fig3.
+#                               (tests/study/table2.csv), by tools/plot.py --fig3;
+#   results/parity/rot5/        the same for the small-rotation ensembles (members in [0, 5) deg, the
+#                               leapfrog at 0.9: D*-ls-dyna-leapfrog-rot5*), docs/parity.md, "Ensembles
+#                               of small rotations".
 # Usage: tools/parity_report.sh [FRAGSPH]   (the binary that fits; default build/fragsph)
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -30,4 +33,12 @@ for n in D6.35mm-ls-dyna-leapfrog-row D6.35mm-ls-dyna-row D6.35mm-ls-dyna-core D
 done
 [ -f "$r/D8.1mm-ls-dyna/table2.csv" ] && sizes+=("$r/D8.1mm-ls-dyna/table2.csv")
 $py tools/plot.py --fig3 "${sizes[@]}" --compare tests/study/table2.csv --fragsph "$bin" --out "$r" > /dev/null
-echo "wrote $r/ablation.md, $r/table2.csv, $r/fit.json, $r/fig3.*, $r/vc_vs_N.*"
+rot=()
+for d in "$r"/D*-ls-dyna-leapfrog-rot5*/; do
+  [ -f "$d/table2.csv" ] && rot+=("$d/table2.csv")
+done
+if [ "${#rot[@]}" -ge 3 ]; then
+  mkdir -p "$r/rot5"
+  $py tools/plot.py --fig3 "${rot[@]}" --compare tests/study/table2.csv --fragsph "$bin" --out "$r/rot5" > /dev/null
+fi
+echo "wrote $r/ablation.md, $r/table2.csv, $r/fit.json, $r/fig3.*, $r/vc_vs_N.*, $r/rot5/"
