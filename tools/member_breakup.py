@@ -8,9 +8,13 @@ falls below one half of the mass (`largest_fraction` in summary.json), interpola
 member's velocities, as tools/parity_table.py does for the ensemble mean. A member whose largest fragment
 never falls below one half on the measured grid shows `>` the top velocity; one that starts below shows
 `<` the lowest. The last line of each regime gives the members' mean and standard deviation.
+`--below F` moves the threshold from one half to F: an aligned lattice can split the sphere into a
+piece just over one half and one of ~0.4 (docs/parity.md, "Ensembles of small rotations"), which one
+half does not see and 0.75 does.
 
-    tools/member_breakup.py STORE...
+    tools/member_breakup.py [--below 0.5] STORE...
 """
+import argparse
 import collections
 import glob
 import json
@@ -34,14 +38,14 @@ def rotation_deg(deck):
     return 0.0
 
 
-def crossing(points):
-    """First velocity where the largest fraction falls below 1/2 (interpolated), or a bound as text."""
+def crossing(points, below=0.5):
+    """First velocity where the largest fraction falls below `below` (interpolated), or a bound as text."""
     pts = sorted(points)
-    if pts[0][1] < 0.5:
+    if pts[0][1] < below:
         return None, f"< {pts[0][0] / 1e3:.3f}"
     for (v0, l0), (v1, l1) in zip(pts, pts[1:]):
-        if l0 >= 0.5 > l1:
-            v = v0 + (v1 - v0) * (l0 - 0.5) / (l0 - l1)
+        if l0 >= below > l1:
+            v = v0 + (v1 - v0) * (l0 - below) / (l0 - l1)
             return v, f"{v / 1e3:.3f}"
     return None, f"> {pts[-1][0] / 1e3:.3f}"
 
@@ -65,19 +69,23 @@ def load(store):
     return data
 
 
-def main(stores):
-    if not stores:
-        sys.exit(__doc__)
-    for store in stores:
+def main(argv):
+    ap = argparse.ArgumentParser(description="each member's break-up velocity with its lattice rotation")
+    ap.add_argument("--below", type=float, default=0.5, help="largest fraction that counts as broken up")
+    ap.add_argument("stores", nargs="+")
+    args = ap.parse_args(argv)
+    if not 0.0 < args.below < 1.0:
+        sys.exit(f"member_breakup.py: --below {args.below}: expected a fraction in (0, 1)")
+    for store in args.stores:
         data = load(store)
         if not data:
             sys.exit(f"member_breakup.py: {store}: no finished study runs under runs/")
-        print(f"{store}\n\n| regime | member | rotation [deg] | velocities | break-up [km/s] |\n|---|---|---|---|---|")
+        print(f"{store} (largest below {args.below:g})\n\n| regime | member | rotation [deg] | velocities | break-up [km/s] |\n|---|---|---|---|---|")
         for regime in sorted(data):
             found = []
             for member in sorted(data[regime]):
                 rot, pts = data[regime][member]
-                v, text = crossing(pts)
+                v, text = crossing(pts, args.below)
                 if v is not None:
                     found.append(v)
                 print(f"| {regime} | {member} | {rot:.2f} | {len(pts)} | {text} |")

@@ -25,6 +25,14 @@ echo "$out"
 grep -q '^| high | 0 | 5.73 | 2 | 0.675 |$' <<< "$out" || fail "member 0's crossing"
 grep -q '^| high | 1 | 2.86 | 2 | > 0.700 |$' <<< "$out" || fail "member 1 unbroken (the interrupted run left out)"
 grep -q '^| high | mean of 1 | | | 0.675 ± 0.000 |$' <<< "$out" || fail "the mean"
+# At 0.75: member 0 crosses at 0.60 + 0.10 x 0.05 / 0.4 = 0.6125, member 1 at 0.60 + 0.10 x 0.15 / 0.3 = 0.650.
+out=$(python3 "$src/tools/member_breakup.py" --below 0.75 "$d/s")
+grep -q '^| high | 0 | 5.73 | 2 | 0.613 |$' <<< "$out" && grep -q '^| high | 1 | 2.86 | 2 | 0.650 |$' <<< "$out" \
+  || fail "--below 0.75: $out"
+set +e
+python3 "$src/tools/member_breakup.py" --below 1.5 "$d/s" > /dev/null 2> "$d/err"; rc=$?
+set -e
+[ "$rc" = 1 ] && grep -q -- "--below 1.5: expected a fraction" "$d/err" || fail "bad --below: exit $rc"
 set +e
 python3 "$src/tools/member_breakup.py" "$d/none" > /dev/null 2> "$d/err"; rc=$?
 set -e
