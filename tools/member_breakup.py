@@ -23,31 +23,24 @@ import os
 import re
 import statistics
 import sys
+import tomllib
+
+from parity_table import breakup
 
 
 def rotation_deg(deck):
     """body.rotation [rad] from a resolved run deck (the one value the members differ by)."""
-    in_body = False
-    with open(deck) as fh:
-        for line in fh:
-            s = line.strip()
-            if s.startswith("["):
-                in_body = s == "[body]"
-            elif in_body and s.startswith("rotation ="):
-                return math.degrees(float(s.split("=", 1)[1].split("#")[0]))
-    return 0.0
+    with open(deck, "rb") as fh:
+        return math.degrees(tomllib.load(fh).get("body", {}).get("rotation", 0.0))
 
 
 def crossing(points, below=0.5):
-    """First velocity where the largest fraction falls below `below` (interpolated), or a bound as text."""
+    """The member's break-up (parity_table.breakup) and its text, or a bound where the grid misses it."""
     pts = sorted(points)
     if pts[0][1] < below:
         return None, f"< {pts[0][0] / 1e3:.3f}"
-    for (v0, l0), (v1, l1) in zip(pts, pts[1:]):
-        if l0 >= below > l1:
-            v = v0 + (v1 - v0) * (l0 - below) / (l0 - l1)
-            return v, f"{v / 1e3:.3f}"
-    return None, f"> {pts[-1][0] / 1e3:.3f}"
+    v = breakup([p[0] for p in pts], [p[1] for p in pts], below)
+    return (v, f"{v / 1e3:.3f}") if v is not None else (None, f"> {pts[-1][0] / 1e3:.3f}")
 
 
 def load(store):

@@ -17,11 +17,12 @@ import statistics
 import sys
 
 
-def breakup(velocities, largest):
+def breakup(velocities, largest, below=0.5):
+    """First velocity where the largest fraction falls below `below`, interpolated; None if it never does."""
     pts = sorted(zip(velocities, largest))
     for (v0, l0), (v1, l1) in zip(pts, pts[1:]):
-        if l0 >= 0.5 > l1:
-            return v0 + (v1 - v0) * (l0 - 0.5) / (l0 - l1)
+        if l0 >= below > l1:
+            return v0 + (v1 - v0) * (l0 - below) / (l0 - l1)
     return None
 
 
