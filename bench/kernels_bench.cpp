@@ -159,9 +159,9 @@ static void BM_ForcePassPairOnce(benchmark::State& st) {
     std::vector<double> hf;
     std::vector<std::uint32_t> hj;
     for (std::size_t i = 0; i < n; ++i) {
-        const auto [pf, pj, np] = ws.pairs(i);
-        for (std::uint32_t t = 0; t < np; ++t)
-            if (pj[t] >= n || pj[t] > i) hf.push_back(pf[t]), hj.push_back(pj[t]);
+        const PairSpan ps = ws.pairs(i);
+        for (std::uint32_t t = 0; t < ps.n; ++t)
+            if (ps.j[t] >= n || ps.j[t] > i) hf.push_back(ps.factor(t)), hj.push_back(ps.j[t]);
         off.push_back(hf.size());
     }
     const ForceNode* R = ws.force.data();

@@ -180,6 +180,10 @@ const std::vector<KeySpec> kSchema = {
      "variable smoothing: lower bound of h / initial h (LS-DYNA HMIN)", TO(prop.sph.h_min)},
     {"sph", "h_max", K::Quantity, Dim::None, "2.0", 1, 10, false, false, "",
      "variable smoothing: upper bound of h / initial h (LS-DYNA HMAX)", TO(prop.sph.h_max)},
+    {"sph", "pair_precision", K::Choice, Dim::None, "\"double\"", -inf, inf, false, false, "double|single",
+     "precision of the kernel factors pass 1 stores for pass 2 (single: 4 bytes a pair fewer; the sums stay "
+     "in double)",
+     TO(prop.sph.single_pairs)},
     // [fracture]
     {"fracture", "model", K::Choice, Dim::None, "\"max-principal-stress\"", -inf, inf, false, false,
      "max-principal-stress|none", "spall model"},

@@ -26,8 +26,9 @@ constexpr int kFields = 11;  // scratch arrays per pair
 
 /// Level 4 (AVX-512): stage 1 by whole records (gather_avx512.hpp); level 3 (AVX2), and level 4 with
 /// variable h: by records in quarters (gather_avx2.hpp); 0: the scalar loop. VarH: each pair's viscosity at
-/// its mean smoothing length (SphParams::variable_h), from the records' h.
-template <int Level, bool VarH>
+/// its mean smoothing length (SphParams::variable_h), from the records' h. Single: the pairs' factors in
+/// single precision (SphParams::single_pairs), widened to double as they are read.
+template <int Level, bool VarH, bool Single>
 [[gnu::always_inline]] inline double force_particle(Particles& P, const SphParams& sp,
                                                     const PassWorkspace& ws, std::size_t i,
                                                     std::vector<double>& scratch) {
@@ -35,7 +36,15 @@ template <int Level, bool VarH>
     const ForceNode& me = nodes[i];
     const double h = sp.kernel.h, eta2 = sp.av_eta * sp.av_eta * h * h;
     const double alpha = sp.av_alpha, beta = sp.av_beta;
-    const auto [pf, pj, m] = ws.pairs(i);
+    const PairSpan span = ws.pairs(i);
+    const auto* pf = [&] {
+        if constexpr (Single)
+            return span.f32;
+        else
+            return span.f;
+    }();
+    const std::uint32_t* pj = span.j;
+    const std::uint32_t m = span.n;
     const std::size_t cap = m + lanes::kLanes;
     if (scratch.size() < kFields * cap) scratch.resize(kFields * cap);
     double* col[kFields];
@@ -61,7 +70,7 @@ template <int Level, bool VarH>
 #endif
     for (; t < m; ++t) {  // the pairs, or what the wide loop left of them
         const ForceNode& nb = nodes[pj[t]];
-        const double f = pf[t];
+        const double f = static_cast<double>(pf[t]);
         const double dx = me.x - nb.x, dy = me.y - nb.y, dz = me.z - nb.z;
         const double gx = dx * f, gy = dy * f, gz = dz * f;
         add_split_stress_pair(nb.T, nb.vol, gx, gy, gz, sux, suy, suz, fsx, fsy, fsz);
@@ -110,15 +119,23 @@ template <int Level, bool VarH>
     return lanes::max(mu_lane);
 }
 
+template <int Level, bool VarH, bool Single>
+[[gnu::always_inline]] inline void particles(Particles& P, const SphParams& sp, const PassWorkspace& ws,
+                                             Field& mu_max, std::size_t i0, std::size_t i1) {
+    thread_local std::vector<double> scratch;  // per thread, kept: nothing is allocated once warm
+    for (std::size_t i = i0; i < i1; ++i)
+        mu_max[i] = force_particle<Level, VarH, Single>(P, sp, ws, i, scratch);
+}
+
 template <int Level>
 [[gnu::always_inline]] inline void block(Particles& P, const SphParams& sp, const PassWorkspace& ws,
                                          Field& mu_max, std::size_t i0, std::size_t i1) {
-    thread_local std::vector<double> scratch;  // per thread, kept: nothing is allocated once warm
-    if (sp.variable_h) {
-        for (std::size_t i = i0; i < i1; ++i) mu_max[i] = force_particle<Level, true>(P, sp, ws, i, scratch);
-        return;
-    }
-    for (std::size_t i = i0; i < i1; ++i) mu_max[i] = force_particle<Level, false>(P, sp, ws, i, scratch);
+    if (sp.single_pairs)
+        sp.variable_h ? particles<Level, true, true>(P, sp, ws, mu_max, i0, i1)
+                      : particles<Level, false, true>(P, sp, ws, mu_max, i0, i1);
+    else
+        sp.variable_h ? particles<Level, true, false>(P, sp, ws, mu_max, i0, i1)
+                      : particles<Level, false, false>(P, sp, ws, mu_max, i0, i1);
 }
 
 void block_baseline(Particles& P, const SphParams& sp, const PassWorkspace& ws, Field& mu_max, std::size_t i0,

@@ -95,11 +95,19 @@ template <bool Contact, bool PairSupport = false>
 }
 
 /// Pass 2's stage 1 for the first (count / 4) * 4 pairs, as avx512::gather_force (the same columns, the
-/// same sums pair after pair in list order); with VarH also each pair's mean smoothing length into hh.
-template <bool VarH>
+/// same sums pair after pair in list order); with VarH also each pair's mean smoothing length into hh. The
+/// factors are doubles, or floats (single-precision pairs) widened exactly on load.
+[[gnu::target("arch=x86-64-v3")]] inline __m256d load_factors(const double* p) {
+    return _mm256_loadu_pd(p);
+}
+[[gnu::target("arch=x86-64-v3")]] inline __m256d load_factors(const float* p) {
+    return _mm256_cvtps_pd(_mm_loadu_ps(p));
+}
+
+template <bool VarH, class FT>
 [[gnu::target("arch=x86-64-v3")]] inline std::uint32_t gather_force(
-    const ForceNode* nodes, const ForceNode& me, const std::uint32_t* pj, const double* pf,
-    std::uint32_t count, const avx512::ForceColumns& col, double* hh, double su[3], double fs[3]) {
+    const ForceNode* nodes, const ForceNode& me, const std::uint32_t* pj, const FT* pf, std::uint32_t count,
+    const avx512::ForceColumns& col, double* hh, double su[3], double fs[3]) {
     static_assert(sizeof(ForceNode) == 192 && alignof(ForceNode) >= 32, "quarters of 32 aligned bytes");
     const __m256d mx = _mm256_set1_pd(me.x), my = _mm256_set1_pd(me.y), mz = _mm256_set1_pd(me.z);
     const __m256d mvx = _mm256_set1_pd(me.vx), mvy = _mm256_set1_pd(me.vy), mvz = _mm256_set1_pd(me.vz);
@@ -114,7 +122,7 @@ template <bool VarH>
             for (int q = 0; q < 4; ++q) r[q] = _mm256_load_pd(&nodes[pj[s + q]].x + 4 * k);
             transpose4(r, c[k]);
         }
-        const __m256d f = _mm256_loadu_pd(pf + s);
+        const __m256d f = load_factors(pf + s);
         const __m256d dx = _mm256_sub_pd(mx, c[0][0]), dy = _mm256_sub_pd(my, c[0][1]),
                       dz = _mm256_sub_pd(mz, c[0][2]);
         const __m256d gx = _mm256_mul_pd(dx, f), gy = _mm256_mul_pd(dy, f), gz = _mm256_mul_pd(dz, f);

@@ -119,9 +119,18 @@ struct ForceColumns {
 /// Pass 2's stage 1 for the first (count / 8) * 8 pairs (pj, pf) of `me`: fills the columns, and adds to
 /// su the sums of V_j g_ij and to fs those of V_j T_j g_ij, pair after pair in list order as the scalar
 /// loop does. Returns the number of pairs done.
+/// The factors are doubles, or floats (single-precision pairs) widened exactly on load.
+[[gnu::target("arch=x86-64-v4")]] inline __m512d load_factors(const double* p) {
+    return _mm512_loadu_pd(p);
+}
+[[gnu::target("arch=x86-64-v4")]] inline __m512d load_factors(const float* p) {
+    return _mm512_cvtps_pd(_mm256_loadu_ps(p));
+}
+
+template <class FT>
 [[gnu::target("arch=x86-64-v4")]] inline std::uint32_t gather_force(
-    const ForceNode* nodes, const ForceNode& me, const std::uint32_t* pj, const double* pf,
-    std::uint32_t count, const ForceColumns& col, double su[3], double fs[3]) {
+    const ForceNode* nodes, const ForceNode& me, const std::uint32_t* pj, const FT* pf, std::uint32_t count,
+    const ForceColumns& col, double su[3], double fs[3]) {
     static_assert(sizeof(ForceNode) == 192, "three 64-byte blocks per record");
     const __m512d mx = _mm512_set1_pd(me.x), my = _mm512_set1_pd(me.y), mz = _mm512_set1_pd(me.z);
     const __m512d mvx = _mm512_set1_pd(me.vx), mvy = _mm512_set1_pd(me.vy), mvz = _mm512_set1_pd(me.vz);
@@ -135,7 +144,7 @@ struct ForceColumns {
         transpose8(n, b);  // rho cs T0 .. T5
         for (int q = 0; q < 8; ++q) n[q] = _mm512_load_pd(&nodes[pj[s + q]].T[6]);
         transpose8(n, c);  // T6 T7 T8 (and padding)
-        const __m512d f = _mm512_loadu_pd(pf + s);
+        const __m512d f = load_factors(pf + s);
         const __m512d dx = _mm512_sub_pd(mx, a[0]), dy = _mm512_sub_pd(my, a[1]),
                       dz = _mm512_sub_pd(mz, a[2]);
         const __m512d gx = _mm512_mul_pd(dx, f), gy = _mm512_mul_pd(dy, f), gz = _mm512_mul_pd(dz, f);

@@ -24,6 +24,7 @@ constexpr int kFields = 11;  // scratch arrays per pair
 struct Scratch {
     std::vector<double> cols;
     std::vector<std::uint32_t> j;
+    std::vector<double> kept;  ///< with single-precision pairs: the kept factors before they are rounded
 };
 
 /// Grows v to at least n elements, within the capacity block_of reserved (no reallocation).
@@ -112,6 +113,7 @@ template <bool Contact, KernelKind K, int Level, bool VarH>
 
     // Stage 2: kernel factors and the sums B += (r_j - r_i) (x) g, A += (v_j - v_i) (x) g, g = V_j grad_i W.
     alignas(64) double acc[kSums][lanes::kLanes] = {};
+    const bool single = sp.single_pairs;
     // Each group through its own base pointers: with a 32-bit k0 + l the compiler cannot prove the lanes
     // contiguous (it may wrap) and emulates gathers and scatters.
     for (std::size_t k0 = 0; k0 < m_pad; k0 += lanes::kLanes) {
@@ -126,6 +128,9 @@ template <bool Contact, KernelKind K, int Level, bool VarH>
             else
                 f = kern.grad_factor_of<K>(r2[l]);
             if constexpr (Contact) f *= cw[l];
+            // Single-precision pairs: B and A are summed over the rounded factors that pass 2 will read, so
+            // C_i corrects the gradients pass 2 uses (exact linear fields and angular momentum hold).
+            if (single) f = static_cast<double>(static_cast<float>(f));
             fk[l] = f;
             const double dx = x[l], dy = y[l], dz = z[l];
             const double fv = vol[l] * f;
@@ -141,8 +146,14 @@ template <bool Contact, KernelKind K, int Level, bool VarH>
     // Pairs with f = 0 (the 1e-9 margin, or a contact pair that let go) are dropped; list order is kept.
     // The factors go to the thread's block at once (a whole lane group may be written past the kept ones),
     // the indices are compacted in the scratch and copied after them.
-    grow(out.f, pos + m + lanes::kLanes);
-    double* pair_f = out.f.data() + pos;
+    // With single-precision pairs they are compacted in the scratch and stored as floats after (exactly:
+    // stage 2 rounded them).
+    if (single) {
+        grow(scr.kept, m + lanes::kLanes);
+    } else {
+        grow(out.f, pos + m + lanes::kLanes);
+    }
+    double* pair_f = single ? scr.kept.data() : out.f.data() + pos;
     std::uint32_t k = 0, t = 0;
 #if FRAGSPH_ISA_LEVELS
     if constexpr (Level == 4) k = avx512::compact_pairs(F, m, pair_f, J, t);
@@ -154,6 +165,10 @@ template <bool Contact, KernelKind K, int Level, bool VarH>
     }
     grow(out.j, pos + k);
     std::copy(J, J + k, out.j.begin() + static_cast<std::ptrdiff_t>(pos));
+    if (single) {
+        grow(out.f32, pos + k);
+        for (std::uint32_t q = 0; q < k; ++q) out.f32[pos + q] = static_cast<float>(pair_f[q]);
+    }
     ws.pair_off[i] = static_cast<std::uint32_t>(pos);
     ws.pair_n[i] = k;
     pos += k;
@@ -187,7 +202,14 @@ template <int Level, bool VarH>
     const bool c = sp.contact, w = sp.kernel.kind == wendland;
     // The block's pairs are at most its listed pairs (and a lane group the compaction may write past).
     const std::size_t listed = nl.offset[out.i1] - nl.offset[out.i0] + lanes::kLanes;
-    reserve_fresh(out.f, listed), reserve_fresh(out.j, listed);
+    if (sp.single_pairs) {
+        std::vector<double>().swap(out.f);
+        reserve_fresh(out.f32, listed);
+    } else {
+        std::vector<float>().swap(out.f32);
+        reserve_fresh(out.f, listed);
+    }
+    reserve_fresh(out.j, listed);
     std::size_t pos = 0;
     for (std::size_t i = out.i0; i < out.i1; ++i) {
         if (c)

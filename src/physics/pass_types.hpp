@@ -57,6 +57,9 @@ struct SphParams {
     /// gradients do not predict (zero for linear fields). Summed over the steps it is a stiffness on the
     /// zigzag (zero-energy) displacement. 0 switches it off.
     double hourglass{};
+    /// Pass 1 stores each pair's kernel factor for pass 2 in single precision (PairBlock::f32, 4 bytes a
+    /// pair fewer; pass 2 widens it to double and accumulates in double). Off: in double (PairBlock::f).
+    bool single_pairs{};
     bool operator==(const SphParams&) const = default;
 };
 
@@ -80,18 +83,24 @@ struct alignas(64) ForceNode {
 
 /// The pairs within the support that one thread of pass 1 found for its block [i0, i1) of reals, one
 /// particle after the other (each in list order): kernel factor dW/dr / r [1/m^5] and neighbour index.
-/// Sized by the pairs found, not by the lists, so the skin pairs cost no memory here.
+/// Sized by the pairs found, not by the lists, so the skin pairs cost no memory here. The factors are in f,
+/// or with SphParams::single_pairs rounded to single precision in f32 (the other stays empty).
 struct PairBlock {
     std::vector<double> f;
+    std::vector<float> f32;
     std::vector<std::uint32_t> j;
     std::size_t i0 = 0, i1 = 0;
 };
 
-/// One particle's pairs from pass 1: n kernel factors f and neighbour indices j.
+/// One particle's pairs from pass 1: n kernel factors (in f, or in f32 with single-precision pairs; the
+/// other is null) and neighbour indices j.
 struct PairSpan {
     const double* f;
+    const float* f32;
     const std::uint32_t* j;
     std::uint32_t n;
+    /// Pair k's factor, widened to double.
+    double factor(std::uint32_t k) const { return f32 ? static_cast<double>(f32[k]) : f[k]; }
 };
 
 /// Scratch of the passes, kept between steps so that nothing is allocated once warm.
@@ -112,7 +121,9 @@ struct PassWorkspace {
     PairSpan pairs(std::size_t i) const {
         const auto b = std::upper_bound(pair_blocks.begin(), pair_blocks.end(), i,
                                         [](std::size_t k, const PairBlock& blk) { return k < blk.i1; });
-        return {b->f.data() + pair_off[i], b->j.data() + pair_off[i], pair_n[i]};
+        const std::size_t o = pair_off[i];
+        return {b->f.empty() ? nullptr : b->f.data() + o, b->f32.empty() ? nullptr : b->f32.data() + o,
+                b->j.data() + o, pair_n[i]};
     }
     /// Writable neighbour indices of i's pairs (for diagnostics that rewire them).
     std::uint32_t* pair_j_mut(std::size_t i) { return const_cast<std::uint32_t*>(pairs(i).j); }

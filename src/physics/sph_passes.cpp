@@ -36,10 +36,10 @@ double force_pair_sum(Particles& P, const SphParams& sp, const PassWorkspace& ws
     if constexpr (Hourglass)
         for (int c = 0; c < 9; ++c) Li[c] = P.L.c[c][i];
     const double w_dp_inv = ArtStress ? 1.0 / sp.kernel.w(sp.dp) : 0.0;
-    const auto [pf, pj, n_pairs] = ws.pairs(i);
-    for (std::uint32_t s = 0; s < n_pairs; ++s) {
-        const double f = pf[s];
-        const std::uint32_t j = pj[s];
+    const PairSpan pairs = ws.pairs(i);
+    for (std::uint32_t s = 0; s < pairs.n; ++s) {
+        const double f = pairs.factor(s);
+        const std::uint32_t j = pairs.j[s];
         const ForceNode& nb = nodes[j];
         const double dx = me.x - nb.x, dy = me.y - nb.y, dz = me.z - nb.z;
         const double gx = dx * f, gy = dy * f, gz = dz * f;

@@ -312,7 +312,7 @@ MemoryUse Propagator::memory_use() const {
                    heap_bytes(rho0_, e0_, drho0_, de0_, epsp0_, pw_, pw_eps_, h0_, dh0_);
     m.neighbor_lists = nl_.heap_bytes();
     m.pair_data = heap_bytes(ws_.pair_off, ws_.pair_n, ws_.pair_blocks);
-    for (const PairBlock& b : ws_.pair_blocks) m.pair_data += heap_bytes(b.f, b.j);
+    for (const PairBlock& b : ws_.pair_blocks) m.pair_data += heap_bytes(b.f, b.f32, b.j);
     m.pass_records = heap_bytes(ws_.grad, ws_.force, ws_.art);
     m.cell_grid = grid_.heap_bytes();
     m.list_guard = guard_.heap_bytes();

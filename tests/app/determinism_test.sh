@@ -40,3 +40,13 @@ num() { grep -o "\"$1\": [0-9]*" "$2" | grep -o '[0-9]*$'; }
 [ "$(num evaluations "$d/l1/summary.json")" -eq "$(num steps "$d/l1/summary.json")" ] \
   || { echo "predictor-corrector: evaluations is not the steps"; exit 1; }
 echo "summary.json: $(num evaluations "$d/f1/summary.json") evaluations for $(num steps "$d/f1/summary.json") leapfrog steps"
+# Single-precision pair factors (sph.pair_precision) in both schemes' spray: the same pairs at any thread
+# count, so the same bits.
+for sch in corrected ls-dyna; do
+  sp=(--set impact.velocity="1.2 km/s" --set sph.scheme=$sch --set sph.pair_precision=single --set run.t_end="10 us")
+  "$bin" run "${sp[@]}" --threads 1 --out "$d/p1$sch" -q > /dev/null
+  "$bin" run "${sp[@]}" --threads 2 --out "$d/p2$sch" -q > /dev/null
+  cmp "$d/p1$sch/fragments.csv" "$d/p2$sch/fragments.csv"
+  cmp "$d/p1$sch/census.csv" "$d/p2$sch/census.csv"
+  echo "sph.pair_precision = single, $sch: fragments.csv identical ($(wc -l < "$d/p1$sch/fragments.csv") lines)"
+done

@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cstdio>
 #include <cstring>
 #include <random>
 #include <utility>
@@ -74,7 +75,7 @@ Particles gradient_pass_at_every_level(Set& s, PassWorkspace& ref_ws) {
         for (std::size_t i = 0; i < s.P.n_real; ++i) {
             const PairSpan got = ws.pairs(i), want = ref_ws.pairs(i);
             for (std::uint32_t k = 0; k < got.n; ++k) {
-                EXPECT_TRUE(got.f[k] == want.f[k] && got.j[k] == want.j[k])
+                EXPECT_TRUE(got.factor(k) == want.factor(k) && got.j[k] == want.j[k])
                     << isa_name(isa) << " particle " << i;
             }
         }
@@ -222,7 +223,7 @@ TEST(IsaLevels, ForcePassGivesTheSameBitsAtEveryLevelAndThePairLoopValues) {
         for (std::uint32_t t = 0; t < pr.n; ++t) {
             const std::uint32_t j = pr.j[t];
             const Vec3 d = s.P.r.get(i) - s.P.r.get(j), dv = s.P.v.get(i) - s.P.v.get(j);
-            const Vec3 g = pr.f[t] * d;
+            const Vec3 g = pr.factor(t) * d;
             const Vec3 term = s.P.mass[j] / s.P.rho[j] * (Ti + s.P.T.get(j)) * g;
             fs += term, scale += term.cwiseAbs();
             if (dv.dot(d) < 0.0) {
@@ -241,4 +242,71 @@ TEST(IsaLevels, ForcePassGivesTheSameBitsAtEveryLevelAndThePairLoopValues) {
         ASSERT_NEAR(mu_ref[i], mu_max, 1e-12 * mu_max) << "particle " << i;
     }
     EXPECT_GT(approaching, 0u);
+}
+
+// sph.pair_precision = "single": pass 1 stores each pair's factor rounded to float (the same pairs; L and C
+// summed over the rounded factors, in double), and pass 2 gives the same bits at every level from them.
+// Against the double factors each pair term moves by at most 2^-24 (6e-8) of itself: the sums B and A, and
+// so L and C, by ~1e-7 of their scale, and the acceleration, through the factors and C, by 1e-6 of the sum
+// of its terms' magnitudes at most (its tolerance).
+TEST(IsaLevels, SinglePrecisionPairsAreTheRoundedFactorsAtEveryLevel) {
+    Set s = jittered_sphere(KernelKind::CubicSpline);
+    random_stress(s, 5);
+    PassWorkspace ws_d, ws_s;
+    gradient_pass(s.P, s.nl, s.sp, ws_d, Isa::Baseline);
+    const Particles after_d = s.P;
+    Field mu_d;
+    std::fill(s.P.de.begin(), s.P.de.end(), 0.0);
+    force_pass(s.P, s.sp, ws_d, mu_d, 0.0, Isa::Baseline);
+    const Particles force_d = s.P;
+
+    s.sp.single_pairs = true;
+    const Particles after_s = gradient_pass_at_every_level(s, ws_s);
+    double worst_c = 0.0;
+    for (std::size_t i = 0; i < s.P.n_real; ++i) {
+        const Mat3 Cs = after_s.corr.get(i), Cd = after_d.corr.get(i);
+        worst_c = std::max(worst_c, (Cs - Cd).norm() / Cd.norm());
+    }
+    EXPECT_LT(worst_c, 1e-6);
+    ASSERT_TRUE(same_bits(ws_s.pair_n, ws_d.pair_n));
+    std::size_t rounded = 0;
+    for (std::size_t i = 0; i < s.P.n_real; ++i) {
+        const PairSpan ps = ws_s.pairs(i), pd = ws_d.pairs(i);
+        ASSERT_EQ(ps.f, nullptr);
+        ASSERT_NE(ps.f32, nullptr);
+        for (std::uint32_t k = 0; k < ps.n; ++k) {
+            ASSERT_EQ(ps.j[k], pd.j[k]) << "particle " << i;
+            ASSERT_EQ(ps.f32[k], static_cast<float>(pd.f[k])) << "particle " << i;
+            rounded += ps.factor(k) != pd.f[k] ? 1 : 0;
+        }
+    }
+    EXPECT_GT(rounded, 0u);  // the rounding did change factors, so the comparison below is not trivial
+
+    const auto [ref, mu_ref] = force_pass_at_every_level(s, ws_s);
+    EXPECT_TRUE(same_bits(mu_ref, mu_d));  // the viscosity's mu does not use the factor
+    double worst = 0.0;
+    for (std::size_t i = 0; i < s.P.n_real; ++i) {
+        const PairSpan pd = ws_d.pairs(i);
+        // Sum of the pair terms' magnitudes: |V_j (T_i + T_j) g_ij| / rho_i and |m_j Pi_ij g_ij|.
+        const double h = s.sp.kernel.h, eta2 = s.sp.av_eta * s.sp.av_eta * h * h;
+        double scale = 0.0;
+        const Mat3 Ti = s.P.T.get(i);
+        for (std::uint32_t t = 0; t < pd.n; ++t) {
+            const std::uint32_t j = pd.j[t];
+            const Vec3 d = s.P.r.get(i) - s.P.r.get(j), dv = s.P.v.get(i) - s.P.v.get(j);
+            const Vec3 g = pd.f[t] * d;
+            scale += (s.P.mass[j] / s.P.rho[j] * (Ti + s.P.T.get(j)) * g).norm() / s.P.rho[i];
+            const double mu = h * dv.dot(d) / (d.squaredNorm() + eta2);
+            const double Pi = (-s.sp.av_alpha * 0.5 * (s.P.cs[i] + s.P.cs[j]) * mu + s.sp.av_beta * mu * mu) /
+                              (0.5 * (s.P.rho[i] + s.P.rho[j]));
+            if (dv.dot(d) < 0.0) scale += std::abs(s.P.mass[j] * Pi) * g.norm();
+        }
+        const double off = (ref.acc.get(i) - force_d.acc.get(i)).norm() / scale;
+        ASSERT_LT(off, 1e-6) << "particle " << i;
+        worst = std::max(worst, off);
+    }
+    std::printf(
+        "[single-precision pairs] %zu factors rounded; C off by <= %.2e, the acceleration by <= %.2e "
+        "of its terms\n",
+        rounded, worst_c, worst);
 }

@@ -39,3 +39,44 @@ TEST(Conservation, MassIsExactAndEnergyWithinOnePercentOverAnImpact) {
     std::printf("[energy] V = 1.5 km/s: E_final/E_initial - 1 = %+.3e, failed %.3f\n",
                 r.energy_final / r.energy_initial - 1, r.failed_fraction);
 }
+
+// sph.pair_precision = "single" (each pair's kernel factor stored as a float): the factor of a pair is the
+// same rounded value from both sides, and the corrected scheme's C is summed over the rounded factors, so
+// momentum stays exact to round-off (angular momentum too in the corrected scheme; in the ls-dyna scheme,
+// whose plain gradients do not keep it, the drift is the double-precision one), and energy within the same
+// 1 % over the impact.
+class SinglePairs : public ::testing::TestWithParam<std::string> {};
+
+TEST_P(SinglePairs, KeepMomentumAndEnergy) {
+    const std::string scheme = "sph.scheme=" + GetParam();
+    const auto spin = [&](const char* precision) {
+        return test::spinning_sphere_drift(
+            test::config_from("", {"boundary.planes=[]", "body.diameter=2.4 mm",
+                                   std::string("sph.pair_precision=") + precision, scheme}),
+            300);
+    };
+    const test::MomentumDrift d = spin("single"), dd = spin("double");
+    EXPECT_LT(d.dp, 1e-12);
+    if (GetParam() == "corrected") {
+        EXPECT_LT(d.dL, 1e-11);
+    } else {
+        EXPECT_NEAR(d.dL, dd.dL, 1e-6 * dd.dL + 1e-12);
+    }
+    RunConfig cfg = test::config_from("", {"impact.velocity=1.5 km/s", "run.t_end=8 us",
+                                           "output.progress=false", "sph.pair_precision=single", scheme});
+    RunObserver quiet;
+    const RunResult r = run_impact(cfg, quiet);
+    EXPECT_NEAR(r.energy_final / r.energy_initial, 1.0, 0.01);
+    EXPECT_GT(r.failed_fraction, 0.0);
+    std::printf(
+        "[single pairs, %s] spin |dp|/p = %.2e, |dL|/L = %.2e (double: %.2e); V = 1.5 km/s: "
+        "E_final/E_initial - 1 = %+.3e\n",
+        GetParam().c_str(), d.dp, d.dL, dd.dL, r.energy_final / r.energy_initial - 1);
+}
+
+INSTANTIATE_TEST_SUITE_P(Conservation, SinglePairs, ::testing::Values("corrected", "ls-dyna"),
+                         [](const auto& info) {
+                             std::string s = info.param;
+                             std::erase(s, '-');
+                             return s;
+                         });
