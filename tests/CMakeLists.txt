@@ -79,8 +79,11 @@ add_test(NAME cli.debris_cut_moves_peak
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/study/debris_cut_test.sh ${PROJECT_SOURCE_DIR})
 add_test(NAME cli.member_breakup_by_hand
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/study/member_breakup_test.sh ${PROJECT_SOURCE_DIR})
+add_test(NAME cli.compare_mavr_by_hand
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/study/compare_mavr_test.sh ${PROJECT_SOURCE_DIR})
 set_tests_properties(cli.stop_rule_replay_is_exact cli.support_link_from_final_h cli.census_time_pairs_two_stores
-  cli.failed_fraction_exponent cli.debris_cut_moves_peak cli.member_breakup_by_hand PROPERTIES LABELS cli)
+  cli.failed_fraction_exponent cli.debris_cut_moves_peak cli.member_breakup_by_hand
+  cli.compare_mavr_by_hand PROPERTIES LABELS cli)
 add_test(NAME cli.plot_figures
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/study/plot_test.sh $<TARGET_FILE:fragsph>)
 set_tests_properties(cli.plot_figures PROPERTIES LABELS cli TIMEOUT 600)
