@@ -46,7 +46,7 @@ void reserve_fresh(std::vector<T>& v, std::size_t n) {
 /// Level 4 (AVX-512): stage 1 by whole records and a compress (gather_avx512.hpp); level 3 (AVX2): by
 /// records in halves and a permutation table (gather_avx2.hpp); 0: the scalar loop. VarH: each pair at its
 /// mean smoothing length (SphParams::variable_h), gathered after stage 1 from P.h.
-template <bool Contact, KernelKind K, int Level, bool VarH>
+template <bool Contact, KernelKind K, int Level, bool VarH, bool Single>
 [[gnu::always_inline]] inline void gradient_particle(Particles& P, const NeighborList& nl,
                                                      const SphParams& sp, PassWorkspace& ws, std::size_t i,
                                                      Scratch& scr, PairBlock& out, std::size_t& pos) {
@@ -113,7 +113,6 @@ template <bool Contact, KernelKind K, int Level, bool VarH>
 
     // Stage 2: kernel factors and the sums B += (r_j - r_i) (x) g, A += (v_j - v_i) (x) g, g = V_j grad_i W.
     alignas(64) double acc[kSums][lanes::kLanes] = {};
-    const bool single = sp.single_pairs;
     // Each group through its own base pointers: with a 32-bit k0 + l the compiler cannot prove the lanes
     // contiguous (it may wrap) and emulates gathers and scatters.
     for (std::size_t k0 = 0; k0 < m_pad; k0 += lanes::kLanes) {
@@ -129,8 +128,9 @@ template <bool Contact, KernelKind K, int Level, bool VarH>
                 f = kern.grad_factor_of<K>(r2[l]);
             if constexpr (Contact) f *= cw[l];
             // Single-precision pairs: B and A are summed over the rounded factors that pass 2 will read, so
-            // C_i corrects the gradients pass 2 uses (exact linear fields and angular momentum hold).
-            if (single) f = static_cast<double>(static_cast<float>(f));
+            // C_i corrects the gradients pass 2 uses (exact linear fields and angular momentum hold). A
+            // compile-time switch: a run-time test here kept the lanes from vectorising (pass 1 3x slower).
+            if constexpr (Single) f = static_cast<double>(static_cast<float>(f));
             fk[l] = f;
             const double dx = x[l], dy = y[l], dz = z[l];
             const double fv = vol[l] * f;
@@ -148,12 +148,12 @@ template <bool Contact, KernelKind K, int Level, bool VarH>
     // the indices are compacted in the scratch and copied after them.
     // With single-precision pairs they are compacted in the scratch and stored as floats after (exactly:
     // stage 2 rounded them).
-    if (single) {
+    if constexpr (Single) {
         grow(scr.kept, m + lanes::kLanes);
     } else {
         grow(out.f, pos + m + lanes::kLanes);
     }
-    double* pair_f = single ? scr.kept.data() : out.f.data() + pos;
+    double* pair_f = Single ? scr.kept.data() : out.f.data() + pos;
     std::uint32_t k = 0, t = 0;
 #if FRAGSPH_ISA_LEVELS
     if constexpr (Level == 4) k = avx512::compact_pairs(F, m, pair_f, J, t);
@@ -165,7 +165,7 @@ template <bool Contact, KernelKind K, int Level, bool VarH>
     }
     grow(out.j, pos + k);
     std::copy(J, J + k, out.j.begin() + static_cast<std::ptrdiff_t>(pos));
-    if (single) {
+    if constexpr (Single) {
         grow(out.f32, pos + k);
         for (std::uint32_t q = 0; q < k; ++q) out.f32[pos + q] = static_cast<float>(pair_f[q]);
     }
@@ -194,7 +194,7 @@ template <bool Contact, KernelKind K, int Level, bool VarH>
 
 /// The block loop at one level and smoothing; its scratch is per thread and kept, so nothing is allocated
 /// once warm.
-template <int Level, bool VarH>
+template <int Level, bool VarH, bool Single>
 [[gnu::always_inline]] inline void block_of(Particles& P, const NeighborList& nl, const SphParams& sp,
                                             PassWorkspace& ws, PairBlock& out) {
     thread_local Scratch scr;
@@ -202,7 +202,7 @@ template <int Level, bool VarH>
     const bool c = sp.contact, w = sp.kernel.kind == wendland;
     // The block's pairs are at most its listed pairs (and a lane group the compaction may write past).
     const std::size_t listed = nl.offset[out.i1] - nl.offset[out.i0] + lanes::kLanes;
-    if (sp.single_pairs) {
+    if constexpr (Single) {
         std::vector<double>().swap(out.f);
         reserve_fresh(out.f32, listed);
     } else {
@@ -213,18 +213,23 @@ template <int Level, bool VarH>
     std::size_t pos = 0;
     for (std::size_t i = out.i0; i < out.i1; ++i) {
         if (c)
-            w ? gradient_particle<true, wendland, Level, VarH>(P, nl, sp, ws, i, scr, out, pos)
-              : gradient_particle<true, cubic, Level, VarH>(P, nl, sp, ws, i, scr, out, pos);
+            w ? gradient_particle<true, wendland, Level, VarH, Single>(P, nl, sp, ws, i, scr, out, pos)
+              : gradient_particle<true, cubic, Level, VarH, Single>(P, nl, sp, ws, i, scr, out, pos);
         else
-            w ? gradient_particle<false, wendland, Level, VarH>(P, nl, sp, ws, i, scr, out, pos)
-              : gradient_particle<false, cubic, Level, VarH>(P, nl, sp, ws, i, scr, out, pos);
+            w ? gradient_particle<false, wendland, Level, VarH, Single>(P, nl, sp, ws, i, scr, out, pos)
+              : gradient_particle<false, cubic, Level, VarH, Single>(P, nl, sp, ws, i, scr, out, pos);
     }
 }
 
 template <int Level>
 [[gnu::always_inline]] inline void block(Particles& P, const NeighborList& nl, const SphParams& sp,
                                          PassWorkspace& ws, PairBlock& out) {
-    sp.variable_h ? block_of<Level, true>(P, nl, sp, ws, out) : block_of<Level, false>(P, nl, sp, ws, out);
+    if (sp.single_pairs)
+        sp.variable_h ? block_of<Level, true, true>(P, nl, sp, ws, out)
+                      : block_of<Level, false, true>(P, nl, sp, ws, out);
+    else
+        sp.variable_h ? block_of<Level, true, false>(P, nl, sp, ws, out)
+                      : block_of<Level, false, false>(P, nl, sp, ws, out);
 }
 
 void block_baseline(Particles& P, const NeighborList& nl, const SphParams& sp, PassWorkspace& ws,
