@@ -28,6 +28,10 @@ struct StudyConfig {
     /// [rad] members' lattice rotations about z are drawn from [0, max_rotation): the cubic lattice's
     /// whole quarter turn by default, or small perturbations of one orientation
     double max_rotation = 0.5 * std::numbers::pi;
+    /// How the rotations fill [0, max_rotation): independent draws (the default, which keeps the run keys
+    /// of existing stores), or the golden-ratio sequence from the seed's first draw, whose first M members
+    /// leave no gap wider than 2/M of the range for any M (so a small ensemble samples every angle).
+    enum class RotationSampling { random, golden } rotation_sampling = RotationSampling::random;
     std::vector<double> links{1.5};  ///< link lengths in lattice periods; the first is the run's own
     int threads = 1;                 ///< OpenMP threads per run
     int bootstrap = 1000;

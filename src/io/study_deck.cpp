@@ -60,7 +60,9 @@ struct Reader {
 
 void check_keys(const toml::table& t, const std::string& path) {
     static const std::map<std::string, std::set<std::string>> allowed = {
-        {"study", {"base", "out", "members", "seed", "max_rotation", "threads", "links", "bootstrap"}},
+        {"study",
+         {"base", "out", "members", "seed", "max_rotation", "rotation_sampling", "threads", "links",
+          "bootstrap"}},
         {"sizes", {"diameters", "N"}},
         {"regimes", {"eps0", "names"}},
         {"velocities", {"list", "K", "from", "to", "step", "refine_to"}},
@@ -128,6 +130,13 @@ StudyConfig read_study_deck(const std::string& path, const std::string* base_tex
         sc.max_rotation = r.quantity(*mr, "study.max_rotation", Dim::Angle);
         if (!(sc.max_rotation > 0.0 && sc.max_rotation <= 0.5 * std::numbers::pi * (1 + 1e-12)))
             r.fail(mr, "study.max_rotation", "must be in (0, 90] deg");
+    }
+    if (const toml::node* rs = t.at_path("study.rotation_sampling").node()) {
+        const auto s = r.get<std::string>("study.rotation_sampling", "random");
+        if (s == "golden")
+            sc.rotation_sampling = StudyConfig::RotationSampling::golden;
+        else if (s != "random")
+            r.fail(rs, "study.rotation_sampling", "must be \"random\" or \"golden\"");
     }
     if (auto links = r.quantities("study.links", Dim::None); !links.empty()) sc.links = links;
     for (double l : sc.links)

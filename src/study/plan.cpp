@@ -18,10 +18,25 @@ std::string hash_hex(const std::string& text) {
     return fmt::format("{:016x}", h);
 }
 
-double member_rotation(std::uint64_t seed, int member, double max_rotation) {
+namespace {
+/// The uniform draw in [0, 1) of (seed, member).
+double unit_draw(std::uint64_t seed, int member) {
     std::mt19937_64 rng(seed * 1000003ULL + static_cast<std::uint64_t>(member));
+    return static_cast<double>(rng() >> 11) * 0x1.0p-53;
+}
+}  // namespace
+
+double member_rotation(std::uint64_t seed, int member, double max_rotation,
+                       StudyConfig::RotationSampling sampling) {
+    if (sampling == StudyConfig::RotationSampling::golden) {
+        // Weyl sequence with the golden ratio: the best-spread additive sequence (three-distance theorem),
+        // so every prefix of members covers the range evenly and members can be added to a store later.
+        const double inv_phi = 0.5 * (std::sqrt(5.0) - 1.0);
+        const double u = unit_draw(seed, 0) + static_cast<double>(member) * inv_phi;
+        return (u - std::floor(u)) * max_rotation;
+    }
     const double quarter = 0.5 * std::numbers::pi;
-    const double r = static_cast<double>(rng() >> 11) * 0x1.0p-53 * quarter;
+    const double r = unit_draw(seed, member) * quarter;
     // A quarter turn (written as 90 deg too, within rounding) keeps the draws, and so the run keys, of the
     // stores made before the range could be chosen.
     return std::abs(max_rotation - quarter) <= 1e-12 * quarter ? r : r * (max_rotation / quarter);
@@ -52,7 +67,7 @@ std::vector<RunSpec> plan_runs(const StudyConfig& sc, const Series& s, std::size
     for (int j = 0; j < sc.members; ++j) {
         RunSpec r;
         r.series = series_index, r.velocity = v, r.member = j,
-        r.rotation = member_rotation(sc.seed, j, sc.max_rotation);
+        r.rotation = member_rotation(sc.seed, j, sc.max_rotation, sc.rotation_sampling);
         r.overrides = sc.sets;
         for (std::string o :
              {fmt::format("body.shape=sphere"), fmt::format("body.diameter={}", s.diameter),

@@ -38,8 +38,10 @@ struct RunSpec {
 /// The series of a study (sizes x regimes); the lattice period comes from the base deck.
 std::vector<Series> plan_series(const StudyConfig& sc, double lattice);
 
-/// The lattice rotation of member j [rad], drawn from [0, max_rotation) (a quarter turn by default).
-double member_rotation(std::uint64_t seed, int member, double max_rotation = 0.5 * std::numbers::pi);
+/// The lattice rotation of member j [rad] in [0, max_rotation) (a quarter turn by default): an independent
+/// draw, or with golden sampling frac(u0 + j/phi) of the range, u0 the draw of member 0.
+double member_rotation(std::uint64_t seed, int member, double max_rotation = 0.5 * std::numbers::pi,
+                       StudyConfig::RotationSampling sampling = StudyConfig::RotationSampling::random);
 
 /// All runs of one series at velocity v.
 std::vector<RunSpec> plan_runs(const StudyConfig& sc, const Series& s, std::size_t series_index, double v);

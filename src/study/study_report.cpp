@@ -49,6 +49,8 @@ nlohmann::json study_report(const StudyConfig& sc, const std::vector<SeriesData>
                     {"bootstrap", sc.bootstrap}};
     if (sc.max_rotation != StudyConfig{}.max_rotation)
         rep["study"]["max_rotation_deg"] = sc.max_rotation * 180.0 / std::numbers::pi;
+    if (sc.rotation_sampling == StudyConfig::RotationSampling::golden)
+        rep["study"]["rotation_sampling"] = "golden";
     const Bootstrap bs{sc.bootstrap, sc.seed};
     const auto grid = log_grid();
     for (const auto& sd : data) {

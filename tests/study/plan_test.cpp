@@ -3,7 +3,9 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cstdint>
 #include <numbers>
+#include <vector>
 
 #include "io/deck_schema.hpp"
 #include "study/plan.hpp"
@@ -30,6 +32,33 @@ TEST(StudyPlan, MaxRotationScalesTheDrawsAndKeepsTheQuarterTurn) {
         EXPECT_DOUBLE_EQ(member_rotation(1, j, five), member_rotation(1, j) * (five / q));
         EXPECT_LT(member_rotation(1, j, five), five);
     }
+}
+
+// Golden sampling: member 0 keeps the random draw, each next member steps the range by 1/phi modulo 1, and
+// every prefix of M members leaves no gap wider than 2/M of the range, circularly (three-distance theorem:
+// for the golden ratio the widest of the at most three gap lengths stays below 1.9/M; computed for M up
+// to 200 over three seeds). Independent draws do not: seed 1's first 12 put five members within 1.7 deg
+// of the quarter turn and leave a gap of 26 deg (0.29 of the range, 3.5/12).
+TEST(StudyPlan, GoldenRotationsSpreadEveryPrefixOfMembers) {
+    using S = StudyConfig::RotationSampling;
+    const double five = 5.0 * std::numbers::pi / 180.0;
+    EXPECT_DOUBLE_EQ(member_rotation(1, 0, five, S::golden), member_rotation(1, 0, five));
+    const auto widest_gap = [](std::vector<double> r, double range) {
+        std::sort(r.begin(), r.end());
+        double g = r.front() + range - r.back();
+        for (std::size_t k = 1; k < r.size(); ++k) g = std::max(g, r[k] - r[k - 1]);
+        return g / range;
+    };
+    for (std::uint64_t seed : {1u, 2u, 7u})
+        for (int m = 2; m <= 200; ++m) {
+            std::vector<double> r;
+            for (int j = 0; j < m; ++j) r.push_back(member_rotation(seed, j, five, S::golden));
+            for (double x : r) EXPECT_TRUE(x >= 0.0 && x < five) << x;
+            EXPECT_LT(widest_gap(r, five), 2.0 / m) << "seed " << seed << ", " << m << " members";
+        }
+    std::vector<double> random12;
+    for (int j = 0; j < 12; ++j) random12.push_back(member_rotation(1, j));
+    EXPECT_GT(widest_gap(random12, 0.5 * std::numbers::pi), 3.0 / 12);
 }
 
 TEST(StudyPlan, RunsCarryTheirAxesAndStableKeys) {

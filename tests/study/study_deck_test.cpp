@@ -100,3 +100,19 @@ TEST(StudyDeck, MaxRotationIsAnAngleUpToAQuarterTurn) {
         EXPECT_NE(e.find("study.max_rotation"), std::string::npos) << bad << ": " << e;
     }
 }
+
+// study.rotation_sampling: "random" (the default) or "golden"; anything else is refused naming the key.
+TEST(StudyDeck, RotationSamplingIsRandomOrGolden) {
+    const std::string base = "[sizes]\ndiameters = [\"1 mm\"]\n[velocities]\nlist = [500.0]\n";
+    EXPECT_EQ(StudyConfig{}.rotation_sampling, StudyConfig::RotationSampling::random);
+    const std::string ok = write_deck("golden", "[study]\nrotation_sampling = \"golden\"\n" + base);
+    EXPECT_EQ(read_study_deck(ok).rotation_sampling, StudyConfig::RotationSampling::golden);
+    fs::remove(ok);
+    for (const char* bad : {"\"sobol\"", "3"}) {
+        const std::string p =
+            write_deck("badsampling", std::string("[study]\nrotation_sampling = ") + bad + "\n" + base);
+        const std::string e = error_of(p);
+        fs::remove(p);
+        EXPECT_NE(e.find("study.rotation_sampling"), std::string::npos) << bad << ": " << e;
+    }
+}
