@@ -34,7 +34,10 @@ done
 [ -f "$r/D8.1mm-ls-dyna/table2.csv" ] && sizes+=("$r/D8.1mm-ls-dyna/table2.csv")
 $py tools/plot.py --fig3 "${sizes[@]}" --compare tests/study/table2.csv --fragsph "$bin" --out "$r" > /dev/null
 rot=()
+# One store per size: the independent draws' (the golden-sampling store at N = 17269 is its check, in
+# the ablation table, not a second point of the fit).
 for d in "$r"/D*-ls-dyna-leapfrog-rot5*/; do
+  case "$d" in *-golden/) continue ;; esac
   [ -f "$d/table2.csv" ] && rot+=("$d/table2.csv")
 done
 if [ "${#rot[@]}" -ge 3 ]; then
