@@ -8,6 +8,10 @@ falls below one half of the mass (`largest_fraction` in summary.json), interpola
 member's velocities, as tools/parity_table.py does for the ensemble mean. A member whose largest fragment
 never falls below one half on the measured grid shows `>` the top velocity; one that starts below shows
 `<` the lowest. The last line of each regime gives the members' mean and standard deviation.
+The column "from aligned" folds the rotation onto [0, 45] deg: a cubic lattice repeats every 90 deg, and
+the mirror y -> -y maps the problem (sphere, impact along x, plane x = 0) onto itself with the rotation
+turned to -theta, so theta and 90 - theta deg are mirror images (the default sphere at 0.9 km/s gives the same
+largest fraction, 0.678086, at 20 and 70 deg; docs/studies.md, "Ensembles").
 `--below F` moves the threshold from one half to F: an aligned lattice can split the sphere into a
 piece just over one half and one of ~0.4 (docs/parity.md, "Ensembles of small rotations"), which one
 half does not see and 0.75 does.
@@ -32,6 +36,12 @@ def rotation_deg(deck):
     """body.rotation [rad] from a resolved run deck (the one value the members differ by)."""
     with open(deck, "rb") as fh:
         return math.degrees(tomllib.load(fh).get("body", {}).get("rotation", 0.0))
+
+
+def from_aligned(deg):
+    """The rotation's distance from the nearest aligned orientation [deg], in [0, 45]."""
+    t = deg % 90.0
+    return min(t, 90.0 - t)
 
 
 def crossing(points, below=0.5):
@@ -73,7 +83,7 @@ def main(argv):
         data = load(store)
         if not data:
             sys.exit(f"member_breakup.py: {store}: no finished study runs under runs/")
-        print(f"{store} (largest below {args.below:g})\n\n| regime | member | rotation [deg] | velocities | break-up [km/s] |\n|---|---|---|---|---|")
+        print(f"{store} (largest below {args.below:g})\n\n| regime | member | rotation [deg] | from aligned [deg] | velocities | break-up [km/s] |\n|---|---|---|---|---|---|")
         for regime in sorted(data):
             found = []
             for member in sorted(data[regime]):
@@ -81,10 +91,10 @@ def main(argv):
                 v, text = crossing(pts, args.below)
                 if v is not None:
                     found.append(v)
-                print(f"| {regime} | {member} | {rot:.2f} | {len(pts)} | {text} |")
+                print(f"| {regime} | {member} | {rot:.2f} | {from_aligned(rot):.2f} | {len(pts)} | {text} |")
             if found:
                 sd = statistics.stdev(found) if len(found) > 1 else 0.0
-                print(f"| {regime} | mean of {len(found)} | | | {statistics.mean(found) / 1e3:.3f} ± {sd / 1e3:.3f} |")
+                print(f"| {regime} | mean of {len(found)} | | | | {statistics.mean(found) / 1e3:.3f} ± {sd / 1e3:.3f} |")
         print()
 
 

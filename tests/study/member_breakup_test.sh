@@ -1,5 +1,6 @@
 #!/usr/bin/env bash
-# tools/member_breakup.py on a made-up store: two members, rotations 0.1 and 0.05 rad (5.73 and 2.86 deg).
+# tools/member_breakup.py on a made-up store: two members, rotations 0.1 and 1.5208 rad (5.73 and 87.14 deg,
+# 2.86 deg from the aligned lattice the other way).
 # Member 0's largest fraction goes 0.8 -> 0.4 between 0.60 and 0.70 km/s: by hand it crosses 1/2 at
 # 0.60 + 0.10 x (0.8 - 0.5) / (0.8 - 0.4) = 0.675 km/s. Member 1 stays above 1/2 (> 0.700). An
 # interrupted run is left out.
@@ -17,17 +18,17 @@ run() {  # member velocity largest rotation [stop]
 }
 run 0 600 0.8 0.1
 run 0 700 0.4 0.1
-run 1 600 0.9 0.05
-run 1 700 0.6 0.05
-run 1 800 0.1 0.05 interrupted
+run 1 600 0.9 1.5208
+run 1 700 0.6 1.5208
+run 1 800 0.1 1.5208 interrupted
 out=$(python3 "$src/tools/member_breakup.py" "$d/s")
 echo "$out"
-grep -q '^| high | 0 | 5.73 | 2 | 0.675 |$' <<< "$out" || fail "member 0's crossing"
-grep -q '^| high | 1 | 2.86 | 2 | > 0.700 |$' <<< "$out" || fail "member 1 unbroken (the interrupted run left out)"
-grep -q '^| high | mean of 1 | | | 0.675 ± 0.000 |$' <<< "$out" || fail "the mean"
+grep -q '^| high | 0 | 5.73 | 5.73 | 2 | 0.675 |$' <<< "$out" || fail "member 0's crossing"
+grep -q '^| high | 1 | 87.14 | 2.86 | 2 | > 0.700 |$' <<< "$out" || fail "member 1 unbroken (the interrupted run left out)"
+grep -q '^| high | mean of 1 | | | | 0.675 ± 0.000 |$' <<< "$out" || fail "the mean"
 # At 0.75: member 0 crosses at 0.60 + 0.10 x 0.05 / 0.4 = 0.6125, member 1 at 0.60 + 0.10 x 0.15 / 0.3 = 0.650.
 out=$(python3 "$src/tools/member_breakup.py" --below 0.75 "$d/s")
-grep -q '^| high | 0 | 5.73 | 2 | 0.613 |$' <<< "$out" && grep -q '^| high | 1 | 2.86 | 2 | 0.650 |$' <<< "$out" \
+grep -q '^| high | 0 | 5.73 | 5.73 | 2 | 0.613 |$' <<< "$out" && grep -q '^| high | 1 | 87.14 | 2.86 | 2 | 0.650 |$' <<< "$out" \
   || fail "--below 0.75: $out"
 set +e
 python3 "$src/tools/member_breakup.py" --below 1.5 "$d/s" > /dev/null 2> "$d/err"; rc=$?
