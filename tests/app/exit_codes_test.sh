@@ -97,6 +97,8 @@ printf '[study]\nmembers = 2\nmembrs = 3\n[sizes]\ndiameters = ["1 mm"]\n[veloci
 printf '[study]\nout = "%s/so"\n[sizes]\ndiameters = ["1 mm"]\n[velocities]\nlist = [500.0]\n[set]\n"impact.speed" = 1\n' "$d" > "$d/s2.toml"
 expect 2 "s1.toml:3: unknown key 'study.membrs'" -- "$bin" study "$d/s1.toml" -q
 expect 2 "s2.toml: \[set\] or base deck: --set impact.speed=1: unknown key" -- "$bin" study "$d/s2.toml" -q
+printf '[study]\nrotation_sampling = "sobol"\n[sizes]\ndiameters = ["1 mm"]\n[velocities]\nlist = [500.0]\n' > "$d/s3.toml"
+expect 2 "s3.toml:2: key 'study.rotation_sampling': must be \"random\" or \"golden\"" -- "$bin" study "$d/s3.toml" -q
 expect 2 "cannot read" -- "$bin" fit "$d/missing.csv"
 expect 2 "not a study's output directory (it has no study.toml" -- "$bin" analyze "$d"
 # The issue's spelling, unquoted: the shell splits the value into two words.
