@@ -25,8 +25,8 @@ public:
     /// Fragment sizes come from fragments.json (a few kB, against final_state.bin's 24 bytes a particle) for
     /// the links it records; any other link is clustered from final_state.bin, without re-running, and added
     /// to fragments.json. So a store kept without final_state.bin reports the same study.json for the
-    /// recorded links, and throws, naming the run and the link, for any other. With build, also the build that produced the
-    /// run (summary.json "build"; "unrecorded" for runs of builds before it was recorded).
+    /// recorded links, and throws, naming the run and the link, for any other. With build, also the build
+    /// that produced the run (summary.json "build"; "unrecorded" for runs of builds before it was recorded).
     std::optional<std::vector<MemberResult>> load(const std::string& key, const std::vector<double>& links,
                                                   std::string* build = nullptr) const;
 
