@@ -38,7 +38,7 @@ TEST(StudyPlan, MaxRotationScalesTheDrawsAndKeepsTheQuarterTurn) {
 // every prefix of M members leaves no gap wider than 2/M of the range, circularly (three-distance theorem:
 // for the golden ratio the widest of the at most three gap lengths stays below 1.9/M; computed for M up
 // to 200 over three seeds). Independent draws do not: seed 1's first 12 put five members within 1.7 deg
-// of the quarter turn and leave a gap of 26 deg (0.29 of the range, 3.5/12).
+// of one another on the quarter turn (19.8-21.5 deg) and leave a gap of 26 deg (0.29 of the range, 3.5/12).
 TEST(StudyPlan, GoldenRotationsSpreadEveryPrefixOfMembers) {
     using S = StudyConfig::RotationSampling;
     const double five = 5.0 * std::numbers::pi / 180.0;
