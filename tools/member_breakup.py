@@ -15,8 +15,11 @@ largest fraction, 0.678086, at 20 and 70 deg; docs/studies.md, "Ensembles").
 `--below F` moves the threshold from one half to F: an aligned lattice can split the sphere into a
 piece just over one half and one of ~0.4 (docs/parity.md, "Ensembles of small rotations"), which one
 half does not see and 0.75 does.
+`--bands E0,E1,...` adds one table over all the stores: for each particle count N and regime, the mean
+break-up of the members whose angle from alignment lies in [E_k, E_k+1), with their number (docs/parity.md,
+"Break-up against the angle from alignment").
 
-    tools/member_breakup.py [--below 0.5] STORE...
+    tools/member_breakup.py [--below 0.5] [--bands 0,1.5,2.6,4,5,8,19,22,33] STORE...
 """
 import argparse
 import collections
@@ -72,13 +75,44 @@ def load(store):
     return data
 
 
+def store_n(store):
+    """The particle count of a store's runs (summary.json "N"), or None."""
+    for f in glob.glob(os.path.join(store, "runs", "*", "summary.json")):
+        with open(f) as fh:
+            return json.load(fh).get("N")
+    return None
+
+
+def band_table(found, edges):
+    """Markdown: mean break-up [km/s] (members) per angle band, a row per (N, regime)."""
+    head = " | ".join(f"{a:g}–{b:g}°" for a, b in zip(edges, edges[1:]))
+    lines = [f"| N, regime | {head} |", "|---" * len(edges) + "|"]
+    for (n, regime), members in sorted(found.items()):
+        cells = []
+        for a, b in zip(edges, edges[1:]):
+            vs = [v for ang, v in members if a <= ang < b]
+            cells.append(f"{statistics.mean(vs) / 1e3:.3f} ({len(vs)})" if vs else "–")
+        lines.append(f"| {n}, {regime} | " + " | ".join(cells) + " |")
+    return "\n".join(lines)
+
+
 def main(argv):
     ap = argparse.ArgumentParser(description="each member's break-up velocity with its lattice rotation")
     ap.add_argument("--below", type=float, default=0.5, help="largest fraction that counts as broken up")
+    ap.add_argument("--bands", help="comma-separated increasing edges [deg] of the angle from alignment")
     ap.add_argument("stores", nargs="+")
     args = ap.parse_args(argv)
     if not 0.0 < args.below < 1.0:
         sys.exit(f"member_breakup.py: --below {args.below}: expected a fraction in (0, 1)")
+    edges = None
+    if args.bands is not None:
+        try:
+            edges = [float(e) for e in args.bands.split(",")]
+        except ValueError:
+            edges = []
+        if len(edges) < 2 or any(b <= a for a, b in zip(edges, edges[1:])):
+            sys.exit(f"member_breakup.py: --bands {args.bands}: expected two or more increasing angles")
+    by_band = collections.defaultdict(list)
     for store in args.stores:
         data = load(store)
         if not data:
@@ -91,11 +125,14 @@ def main(argv):
                 v, text = crossing(pts, args.below)
                 if v is not None:
                     found.append(v)
+                    by_band[(store_n(store), regime)].append((from_aligned(rot), v))
                 print(f"| {regime} | {member} | {rot:.2f} | {from_aligned(rot):.2f} | {len(pts)} | {text} |")
             if found:
                 sd = statistics.stdev(found) if len(found) > 1 else 0.0
                 print(f"| {regime} | mean of {len(found)} | | | | {statistics.mean(found) / 1e3:.3f} ± {sd / 1e3:.3f} |")
         print()
+    if edges:
+        print(band_table(by_band, edges))
 
 
 if __name__ == "__main__":

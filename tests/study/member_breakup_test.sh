@@ -13,7 +13,7 @@ fail() { echo "member_breakup_test: $*"; exit 1; }
 run() {  # member velocity largest rotation [stop]
   local r="$d/s/runs/D_high_v$2.0_m0$1_x"
   mkdir -p "$r"
-  printf '{"largest_fraction": %s, "stop_reason": "%s"}\n' "$3" "${5:-census settled}" > "$r/summary.json"
+  printf '{"N": 100, "largest_fraction": %s, "stop_reason": "%s"}\n' "$3" "${5:-census settled}" > "$r/summary.json"
   printf '[body]\nshape = "sphere"\nrotation = %s  # rad\n\n[sph]\nrotation = 9\n' "$4" > "$r/deck.toml"
 }
 run 0 600 0.8 0.1
@@ -30,6 +30,14 @@ grep -q '^| high | mean of 1 | | | | 0.675 ± 0.000 |$' <<< "$out" || fail "the 
 out=$(python3 "$src/tools/member_breakup.py" --below 0.75 "$d/s")
 grep -q '^| high | 0 | 5.73 | 5.73 | 2 | 0.613 |$' <<< "$out" && grep -q '^| high | 1 | 87.14 | 2.86 | 2 | 0.650 |$' <<< "$out" \
   || fail "--below 0.75: $out"
+# --bands: member 0 (5.73 deg from alignment) in [3, 6), member 1 (2.86 deg) unbroken, so not counted.
+out=$(python3 "$src/tools/member_breakup.py" --bands 0,3,6 "$d/s")
+grep -q '^| N, regime | 0–3° | 3–6° |$' <<< "$out" && grep -q '^| 100, high | – | 0.675 (1) |$' <<< "$out" \
+  || fail "--bands: $out"
+set +e
+python3 "$src/tools/member_breakup.py" --bands 3,1 "$d/s" > /dev/null 2> "$d/err"; rc=$?
+set -e
+[ "$rc" = 1 ] && grep -q -- "--bands 3,1: expected two or more increasing angles" "$d/err" || fail "bad --bands: exit $rc"
 set +e
 python3 "$src/tools/member_breakup.py" --below 1.5 "$d/s" > /dev/null 2> "$d/err"; rc=$?
 set -e
