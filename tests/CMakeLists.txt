@@ -87,3 +87,9 @@ set_tests_properties(cli.stop_rule_replay_is_exact cli.support_link_from_final_h
 add_test(NAME cli.plot_figures
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/study/plot_test.sh $<TARGET_FILE:fragsph>)
 set_tests_properties(cli.plot_figures PROPERTIES LABELS cli TIMEOUT 600)
+add_test(NAME cli.build_at_arguments
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/study/build_at_test.sh ${PROJECT_SOURCE_DIR} args)
+set_tests_properties(cli.build_at_arguments PROPERTIES LABELS cli)
+add_test(NAME long.build_at_rebuilds_25551a5b
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/study/build_at_test.sh ${PROJECT_SOURCE_DIR} rebuild)
+set_tests_properties(long.build_at_rebuilds_25551a5b PROPERTIES LABELS long TIMEOUT 1800)
