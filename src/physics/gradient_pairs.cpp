@@ -45,8 +45,9 @@ void reserve_fresh(std::vector<T>& v, std::size_t n) {
 
 /// Level 4 (AVX-512): stage 1 by whole records and a compress (gather_avx512.hpp); level 3 (AVX2): by
 /// records in halves and a permutation table (gather_avx2.hpp); 0: the scalar loop. VarH: each pair at its
-/// mean smoothing length (SphParams::variable_h), gathered after stage 1 from P.h.
-template <bool Contact, KernelKind K, int Level, bool VarH, bool Single>
+/// mean smoothing length (SphParams::variable_h), gathered after stage 1 from P.h. Corr: the gradient
+/// correction (SphParams::corrected); without it B is not summed (C = I), 6 of the 15 sums a pair.
+template <bool Contact, KernelKind K, int Level, bool VarH, bool Single, bool Corr>
 [[gnu::always_inline]] inline void gradient_particle(Particles& P, const NeighborList& nl,
                                                      const SphParams& sp, PassWorkspace& ws, std::size_t i,
                                                      Scratch& scr, PairBlock& out, std::size_t& pos) {
@@ -136,8 +137,10 @@ template <bool Contact, KernelKind K, int Level, bool VarH, bool Single>
             const double fv = vol[l] * f;
             const double gx = dx * fv, gy = dy * fv, gz = dz * fv;
             const double dvx = u[l], dvy = v[l], dvz = w[l];
-            acc[0][l] -= dx * gx, acc[1][l] -= dx * gy, acc[2][l] -= dx * gz;
-            acc[3][l] -= dy * gy, acc[4][l] -= dy * gz, acc[5][l] -= dz * gz;
+            if constexpr (Corr) {
+                acc[0][l] -= dx * gx, acc[1][l] -= dx * gy, acc[2][l] -= dx * gz;
+                acc[3][l] -= dy * gy, acc[4][l] -= dy * gz, acc[5][l] -= dz * gz;
+            }
             acc[6][l] += dvx * gx, acc[7][l] += dvx * gy, acc[8][l] += dvx * gz;
             acc[9][l] += dvy * gx, acc[10][l] += dvy * gy, acc[11][l] += dvy * gz;
             acc[12][l] += dvz * gx, acc[13][l] += dvz * gy, acc[14][l] += dvz * gz;
@@ -173,14 +176,16 @@ template <bool Contact, KernelKind K, int Level, bool VarH, bool Single>
     ws.pair_n[i] = k;
     pos += k;
 
-    double b[6], a[9];
-    for (int c = 0; c < 6; ++c) b[c] = lanes::sum(acc[c]);
+    double a[9];
     for (int c = 0; c < 9; ++c) a[c] = lanes::sum(acc[6 + c]);
-    Mat3 B, A;
-    B << b[0], b[1], b[2], b[1], b[3], b[4], b[2], b[4], b[5];
+    Mat3 A;
     A << a[0], a[1], a[2], a[3], a[4], a[5], a[6], a[7], a[8];
     Mat3 C = Mat3::Identity();
-    if (sp.corrected) {
+    if constexpr (Corr) {
+        double b[6];
+        for (int c = 0; c < 6; ++c) b[c] = lanes::sum(acc[c]);
+        Mat3 B;
+        B << b[0], b[1], b[2], b[1], b[3], b[4], b[2], b[4], b[5];
         const double fill = B.trace() / 3.0;
         if (fill > sp.min_fill && B.determinant() > sp.min_isotropy * fill * fill * fill)
             C = B.inverse().transpose();
@@ -194,7 +199,7 @@ template <bool Contact, KernelKind K, int Level, bool VarH, bool Single>
 
 /// The block loop at one level and smoothing; its scratch is per thread and kept, so nothing is allocated
 /// once warm.
-template <int Level, bool VarH, bool Single>
+template <int Level, bool VarH, bool Single, bool Corr>
 [[gnu::always_inline]] inline void block_of(Particles& P, const NeighborList& nl, const SphParams& sp,
                                             PassWorkspace& ws, PairBlock& out) {
     thread_local Scratch scr;
@@ -213,23 +218,31 @@ template <int Level, bool VarH, bool Single>
     std::size_t pos = 0;
     for (std::size_t i = out.i0; i < out.i1; ++i) {
         if (c)
-            w ? gradient_particle<true, wendland, Level, VarH, Single>(P, nl, sp, ws, i, scr, out, pos)
-              : gradient_particle<true, cubic, Level, VarH, Single>(P, nl, sp, ws, i, scr, out, pos);
+            w ? gradient_particle<true, wendland, Level, VarH, Single, Corr>(P, nl, sp, ws, i, scr, out, pos)
+              : gradient_particle<true, cubic, Level, VarH, Single, Corr>(P, nl, sp, ws, i, scr, out, pos);
         else
-            w ? gradient_particle<false, wendland, Level, VarH, Single>(P, nl, sp, ws, i, scr, out, pos)
-              : gradient_particle<false, cubic, Level, VarH, Single>(P, nl, sp, ws, i, scr, out, pos);
+            w ? gradient_particle<false, wendland, Level, VarH, Single, Corr>(P, nl, sp, ws, i, scr, out, pos)
+              : gradient_particle<false, cubic, Level, VarH, Single, Corr>(P, nl, sp, ws, i, scr, out, pos);
     }
+}
+
+/// The correction as a compile-time switch too: a run-time test inside the lanes keeps them from vectorising.
+template <int Level, bool VarH, bool Single>
+[[gnu::always_inline]] inline void block_corr(Particles& P, const NeighborList& nl, const SphParams& sp,
+                                              PassWorkspace& ws, PairBlock& out) {
+    sp.corrected ? block_of<Level, VarH, Single, true>(P, nl, sp, ws, out)
+                 : block_of<Level, VarH, Single, false>(P, nl, sp, ws, out);
 }
 
 template <int Level>
 [[gnu::always_inline]] inline void block(Particles& P, const NeighborList& nl, const SphParams& sp,
                                          PassWorkspace& ws, PairBlock& out) {
     if (sp.single_pairs)
-        sp.variable_h ? block_of<Level, true, true>(P, nl, sp, ws, out)
-                      : block_of<Level, false, true>(P, nl, sp, ws, out);
+        sp.variable_h ? block_corr<Level, true, true>(P, nl, sp, ws, out)
+                      : block_corr<Level, false, true>(P, nl, sp, ws, out);
     else
-        sp.variable_h ? block_of<Level, true, false>(P, nl, sp, ws, out)
-                      : block_of<Level, false, false>(P, nl, sp, ws, out);
+        sp.variable_h ? block_corr<Level, true, false>(P, nl, sp, ws, out)
+                      : block_corr<Level, false, false>(P, nl, sp, ws, out);
 }
 
 void block_baseline(Particles& P, const NeighborList& nl, const SphParams& sp, PassWorkspace& ws,
