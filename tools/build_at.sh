@@ -33,7 +33,7 @@ if [ ! -d "$dir/src" ]; then
 fi
 cmake -S "$dir/src" -B "$dir/build" -DCMAKE_BUILD_TYPE=Release > "$dir/cmake.log"
 cmake --build "$dir/build" --target fragsph -j "$(nproc)" > "$dir/build.log"
-cp "$dir/build/fragsph" "$dir/fragsph"
+cp "$dir/build/fragsph" "$dir/fragsph.tmp" && mv -f "$dir/fragsph.tmp" "$dir/fragsph"  # a running study keeps its copy
 "$dir/fragsph" --version >&2
 
 status=0
