@@ -5,7 +5,8 @@
 # binary reported; --check reruns stored runs with the new binary and compares their census histories and
 # results with the stored ones, byte for byte.
 #   tools/build_at.sh COMMIT [--check RUN_DIR]...     # prints the binary's path on its last line
-# The binary goes to out/builds/COMMIT/fragsph (out/ is not tracked). Exit 1 if a check differs.
+# The binary goes to out/builds/HASH/fragsph, HASH the commit's first 8 hex digits (out/ is not tracked).
+# Exit 2 on bad arguments, 1 if a check differs.
 set -euo pipefail
 usage="usage: tools/build_at.sh COMMIT [--check RUN_DIR]..."
 [ $# -ge 1 ] || { echo "$usage" >&2; exit 2; }
@@ -14,7 +15,9 @@ shift
 checks=()
 while [ $# -gt 0 ]; do
   case $1 in
-    --check) checks+=("${2:?$usage}"); shift 2 ;;
+    --check)
+      [ $# -ge 2 ] || { echo "build_at.sh: --check needs a run directory; $usage" >&2; exit 2; }
+      checks+=("$2"); shift 2 ;;
     *) echo "build_at.sh: unknown argument '$1'; $usage" >&2; exit 2 ;;
   esac
 done

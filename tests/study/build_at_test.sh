@@ -22,6 +22,8 @@ case $2 in
     grep -q "is not a commit" "$d/err" || fail "no message for a non-commit: $(cat "$d/err")"
     expect_exit 2 HEAD --frobnicate
     grep -q "unknown argument '--frobnicate'" "$d/err" || fail "no message for an unknown argument"
+    expect_exit 2 HEAD --check
+    grep -q "needs a run directory" "$d/err" || fail "no message for --check without a run"
     expect_exit 2 HEAD --check "$d/nowhere"
     grep -q "nowhere: not a stored run" "$d/err" || fail "no message for a missing run"
     ;;
