@@ -24,8 +24,8 @@ namespace {
 
 constexpr int kFields = 11;  // scratch arrays per pair
 
-/// Level 4 (AVX-512): stage 1 by whole records (gather_avx512.hpp); level 3 (AVX2), and level 4 with
-/// variable h: by records in quarters (gather_avx2.hpp); 0: the scalar loop. VarH: each pair's viscosity at
+/// Level 4 (AVX-512): stage 1 by whole records (gather_avx512.hpp); level 3 (AVX2): by records in
+/// quarters (gather_avx2.hpp); 0: the scalar loop. VarH: each pair's viscosity at
 /// its mean smoothing length (SphParams::variable_h), from the records' h. Single: the pairs' factors in
 /// single precision (SphParams::single_pairs), widened to double as they are read.
 template <int Level, bool VarH, bool Single>
@@ -61,8 +61,8 @@ template <int Level, bool VarH, bool Single>
     if constexpr (Level >= 3) {
         double su[3] = {}, fs[3] = {};
         const avx512::ForceColumns c{DX, DY, DZ, DVX, DVY, DVZ, F, CS, RHO, MASS};
-        if constexpr (Level == 4 && !VarH)
-            t = avx512::gather_force(nodes, me, pj, pf, m, c, su, fs);
+        if constexpr (Level == 4)
+            t = avx512::gather_force<VarH>(nodes, me, pj, pf, m, c, HH, su, fs);
         else
             t = avx2::gather_force<VarH>(nodes, me, pj, pf, m, c, HH, su, fs);
         sux = su[0], suy = su[1], suz = su[2], fsx = fs[0], fsy = fs[1], fsz = fs[2];

@@ -52,7 +52,9 @@ struct PairColumns {
 /// Appends the pairs within skip_r2 among the first (count / 8) * 8 listed neighbours idx[0 ..) of `me` to
 /// the columns from index m on, their indices to pj[m ..), and returns the new m. Each compressed store
 /// writes a whole lane group; the caller's slack of one group absorbs what lies past the kept pairs.
-template <bool Contact>
+/// PairSupport (variable h without contact planes, where GradientNode::aux holds h): a pair is kept within
+/// its own support, r2 <= (h_i + h_j)^2 (1 + 1e-9), as the scalar loop keeps it, not within skip_r2.
+template <bool Contact, bool PairSupport = false>
 [[gnu::target("arch=x86-64-v4")]] inline std::uint32_t gather_pairs(
     const GradientNode* nodes, const GradientNode& me, const std::uint32_t* idx, std::uint32_t count,
     double skip_r2, const PairColumns& col, std::uint32_t* pj, std::uint32_t m) {
@@ -61,6 +63,7 @@ template <bool Contact>
     const __m512d mvx = _mm512_set1_pd(me.vx), mvy = _mm512_set1_pd(me.vy), mvz = _mm512_set1_pd(me.vz);
     const __m512d skip = _mm512_set1_pd(skip_r2), two = _mm512_set1_pd(2.0), one = _mm512_set1_pd(1.0);
     const __m512d mc2 = _mm512_set1_pd(me.aux - 2.0);
+    const __m512d mh = _mm512_set1_pd(me.aux), margin = _mm512_set1_pd(1.0 + 1e-9);
     for (std::uint32_t s = 0; s + 8 <= count; s += 8) {
         __m512d n[8], c[8];
         for (int q = 0; q < 8; ++q) n[q] = _mm512_loadu_pd(&nodes[idx[s + q]].x);
@@ -69,7 +72,12 @@ template <bool Contact>
                       dz = _mm512_sub_pd(mz, c[2]);
         const __m512d r2 =
             _mm512_add_pd(_mm512_add_pd(_mm512_mul_pd(dx, dx), _mm512_mul_pd(dy, dy)), _mm512_mul_pd(dz, dz));
-        const __mmask8 keep = _mm512_cmp_pd_mask(r2, skip, _CMP_NGT_UQ);  // the scalar loop's !(r2 > skip)
+        __m512d lim = skip;
+        if constexpr (PairSupport) {
+            const __m512d hs = _mm512_add_pd(mh, c[7]);
+            lim = _mm512_mul_pd(_mm512_mul_pd(hs, hs), margin);
+        }
+        const __mmask8 keep = _mm512_cmp_pd_mask(r2, lim, _CMP_NGT_UQ);  // the scalar loop's !(r2 > lim)
         put_kept(col.x + m, keep, dx), put_kept(col.y + m, keep, dy), put_kept(col.z + m, keep, dz);
         put_kept(col.r2 + m, keep, r2), put_kept(col.u + m, keep, _mm512_sub_pd(c[3], mvx));
         put_kept(col.v + m, keep, _mm512_sub_pd(c[4], mvy)),
@@ -118,7 +126,7 @@ struct ForceColumns {
 
 /// Pass 2's stage 1 for the first (count / 8) * 8 pairs (pj, pf) of `me`: fills the columns, and adds to
 /// su the sums of V_j g_ij and to fs those of V_j T_j g_ij, pair after pair in list order as the scalar
-/// loop does. Returns the number of pairs done.
+/// loop does; with VarH also each pair's mean smoothing length into hh. Returns the number of pairs done.
 /// The factors are doubles, or floats (single-precision pairs) widened exactly on load.
 [[gnu::target("arch=x86-64-v4")]] inline __m512d load_factors(const double* p) {
     return _mm512_loadu_pd(p);
@@ -127,13 +135,14 @@ struct ForceColumns {
     return _mm512_cvtps_pd(_mm256_loadu_ps(p));
 }
 
-template <class FT>
+template <bool VarH, class FT>
 [[gnu::target("arch=x86-64-v4")]] inline std::uint32_t gather_force(
     const ForceNode* nodes, const ForceNode& me, const std::uint32_t* pj, const FT* pf, std::uint32_t count,
-    const ForceColumns& col, double su[3], double fs[3]) {
+    const ForceColumns& col, double* hh, double su[3], double fs[3]) {
     static_assert(sizeof(ForceNode) == 192, "three 64-byte blocks per record");
     const __m512d mx = _mm512_set1_pd(me.x), my = _mm512_set1_pd(me.y), mz = _mm512_set1_pd(me.z);
     const __m512d mvx = _mm512_set1_pd(me.vx), mvy = _mm512_set1_pd(me.vy), mvz = _mm512_set1_pd(me.vz);
+    const __m512d mh = _mm512_set1_pd(me.h), half = _mm512_set1_pd(0.5);
     alignas(64) double lane[6][8];
     std::uint32_t s = 0;
     for (; s + 8 <= count; s += 8) {
@@ -143,7 +152,7 @@ template <class FT>
         for (int q = 0; q < 8; ++q) n[q] = _mm512_load_pd(&nodes[pj[s + q]].rho);
         transpose8(n, b);  // rho cs T0 .. T5
         for (int q = 0; q < 8; ++q) n[q] = _mm512_load_pd(&nodes[pj[s + q]].T[6]);
-        transpose8(n, c);  // T6 T7 T8 (and padding)
+        transpose8(n, c);  // T6 T7 T8 h (and padding)
         const __m512d f = load_factors(pf + s);
         const __m512d dx = _mm512_sub_pd(mx, a[0]), dy = _mm512_sub_pd(my, a[1]),
                       dz = _mm512_sub_pd(mz, a[2]);
@@ -160,6 +169,7 @@ template <class FT>
         _mm512_storeu_pd(col.dvz + s, _mm512_sub_pd(mvz, a[5]));
         _mm512_storeu_pd(col.f + s, f), _mm512_storeu_pd(col.mass + s, a[7]);
         _mm512_storeu_pd(col.rho + s, b[0]), _mm512_storeu_pd(col.cs + s, b[1]);
+        if constexpr (VarH) _mm512_storeu_pd(hh + s, _mm512_mul_pd(half, _mm512_add_pd(mh, c[3])));
         for (int l = 0; l < 8; ++l) {
             su[0] += lane[0][l], su[1] += lane[1][l], su[2] += lane[2][l];
             fs[0] += lane[3][l], fs[1] += lane[4][l], fs[2] += lane[5][l];

@@ -74,11 +74,11 @@ template <bool Contact, KernelKind K, int Level, bool VarH, bool Single, bool Co
     // Stage 1: differences of the pairs within the support, in list order (branch-free append).
     std::uint32_t m = 0, s = s0;
 #if FRAGSPH_ISA_LEVELS
-    if constexpr (Level == 4 && !PairSupport) {
+    if constexpr (Level == 4) {
         const avx512::PairColumns col{X, Y, Z, U, V, W, VOL, R2, CW};
-        m = avx512::gather_pairs<Contact>(nodes, me, idx + s0, s1 - s0, skip_r2, col, J, 0);
+        m = avx512::gather_pairs<Contact, PairSupport>(nodes, me, idx + s0, s1 - s0, skip_r2, col, J, 0);
         s = s0 + (s1 - s0) / 8 * 8;
-    } else if constexpr (Level >= 3) {  // PairSupport at level 4 too: the one wide form of its test
+    } else if constexpr (Level == 3) {
         const avx512::PairColumns col{X, Y, Z, U, V, W, VOL, R2, CW};
         m = avx2::gather_pairs<Contact, PairSupport>(nodes, me, idx + s0, s1 - s0, skip_r2, col, J, 0);
         s = s0 + (s1 - s0) / 4 * 4;
