@@ -26,6 +26,9 @@ import subprocess
 import matplotlib
 
 matplotlib.use("Agg")
+# The same data give the same SVG bytes: fixed clip-path ids and no creation date, so regenerated figures
+# of unchanged stores leave git clean.
+matplotlib.rcParams["svg.hashsalt"] = "fragsph"
 import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 
@@ -43,7 +46,8 @@ def save(fig, outdir, name):
     fig.tight_layout()
     os.makedirs(outdir, exist_ok=True)
     for ext in ("png", "svg"):
-        fig.savefig(os.path.join(outdir, f"{name}.{ext}"), dpi=150, bbox_inches="tight")
+        fig.savefig(os.path.join(outdir, f"{name}.{ext}"), dpi=150, bbox_inches="tight",
+                    metadata={"Date": None} if ext == "svg" else None)
     plt.close(fig)
     print(os.path.join(outdir, name + ".png"))
 
