@@ -71,10 +71,11 @@ template <bool Contact, bool PairSupport = false>
     return m;
 }
 
-/// As avx512::compact_pairs, four pairs at a time: the factors F != 0 and their indices packed to the front.
+/// As avx512::compact_pairs, four pairs at a time: the factors F != 0 to pf and their indices (from pj) to
+/// qj, packed to the front.
 [[gnu::target("arch=x86-64-v3")]] inline std::uint32_t compact_pairs(const double* F, std::uint32_t m,
-                                                                     double* pf, std::uint32_t* pj,
-                                                                     std::uint32_t& done) {
+                                                                     double* pf, const std::uint32_t* pj,
+                                                                     std::uint32_t* qj, std::uint32_t& done) {
     std::uint32_t k = 0, t = 0;
     for (; t + 4 <= m; t += 4) {
         const __m256d f = _mm256_loadu_pd(F + t);
@@ -82,7 +83,7 @@ template <bool Contact, bool PairSupport = false>
         const __m256i order = double_order(keep);
         const __m128i j = _mm_loadu_si128(reinterpret_cast<const __m128i*>(pj + t));
         put_kept(pf + k, order, f);
-        k += put_kept(pj + k, keep, j);
+        k += put_kept(qj + k, keep, j);
     }
     done = t;
     return k;

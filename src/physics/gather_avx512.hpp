@@ -95,18 +95,19 @@ template <bool Contact, bool PairSupport = false>
 }
 
 /// Pass 1's last step for the first (m / 8) * 8 pairs: those with a factor F != 0 (the scalar loop's test)
-/// keep their factor, written to pf from 0 on, and their index, moved to the front of pj in place (a
-/// compressed store never reaches entries not yet read). Sets done to the pairs handled; returns those kept.
+/// keep their factor, written to pf from 0 on, and their index, read from pj and written to qj from 0 on
+/// (straight into the thread's pair block; qj == pj compacts in place, as a compressed store never reaches
+/// entries not yet read). Both get whole lane groups. Sets done to the pairs handled; returns those kept.
 [[gnu::target("arch=x86-64-v4")]] inline std::uint32_t compact_pairs(const double* F, std::uint32_t m,
-                                                                     double* pf, std::uint32_t* pj,
-                                                                     std::uint32_t& done) {
+                                                                     double* pf, const std::uint32_t* pj,
+                                                                     std::uint32_t* qj, std::uint32_t& done) {
     std::uint32_t k = 0, t = 0;
     for (; t + 8 <= m; t += 8) {
         const __m512d f = _mm512_loadu_pd(F + t);
         const __mmask8 keep = _mm512_cmp_pd_mask(f, _mm512_setzero_pd(), _CMP_NEQ_UQ);
         const __m256i j = _mm256_loadu_si256(reinterpret_cast<const __m256i*>(pj + t));
         _mm512_storeu_pd(pf + k, _mm512_maskz_compress_pd(keep, f));
-        _mm256_storeu_si256(reinterpret_cast<__m256i*>(pj + k), _mm256_maskz_compress_epi32(keep, j));
+        _mm256_storeu_si256(reinterpret_cast<__m256i*>(qj + k), _mm256_maskz_compress_epi32(keep, j));
         k += static_cast<std::uint32_t>(std::popcount(static_cast<unsigned>(keep)));
     }
     done = t;

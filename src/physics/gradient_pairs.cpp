@@ -147,27 +147,27 @@ template <bool Contact, KernelKind K, int Level, bool VarH, bool Single, bool Co
         }
     }
     // Pairs with f = 0 (the 1e-9 margin, or a contact pair that let go) are dropped; list order is kept.
-    // The factors go to the thread's block at once (a whole lane group may be written past the kept ones),
-    // the indices are compacted in the scratch and copied after them.
-    // With single-precision pairs they are compacted in the scratch and stored as floats after (exactly:
-    // stage 2 rounded them).
+    // The factors and the indices go to the thread's block at once (a whole lane group may be written past
+    // the kept ones; the block reserved its listed pairs and a group, so this never reallocates).
+    // With single-precision pairs the factors are compacted in the scratch and stored as floats after
+    // (exactly: stage 2 rounded them).
     if constexpr (Single) {
         grow(scr.kept, m + lanes::kLanes);
     } else {
         grow(out.f, pos + m + lanes::kLanes);
     }
+    grow(out.j, pos + m + lanes::kLanes);
     double* pair_f = Single ? scr.kept.data() : out.f.data() + pos;
+    std::uint32_t* pair_j = out.j.data() + pos;
     std::uint32_t k = 0, t = 0;
 #if FRAGSPH_ISA_LEVELS
-    if constexpr (Level == 4) k = avx512::compact_pairs(F, m, pair_f, J, t);
-    if constexpr (Level == 3) k = avx2::compact_pairs(F, m, pair_f, J, t);
+    if constexpr (Level == 4) k = avx512::compact_pairs(F, m, pair_f, J, pair_j, t);
+    if constexpr (Level == 3) k = avx2::compact_pairs(F, m, pair_f, J, pair_j, t);
 #endif
     for (; t < m; ++t) {  // the pairs, or what the wide loop left of them
-        pair_f[k] = F[t], J[k] = J[t];
+        pair_f[k] = F[t], pair_j[k] = J[t];
         k += F[t] != 0.0 ? 1u : 0u;
     }
-    grow(out.j, pos + k);
-    std::copy(J, J + k, out.j.begin() + static_cast<std::ptrdiff_t>(pos));
     if constexpr (Single) {
         grow(out.f32, pos + k);
         for (std::uint32_t q = 0; q < k; ++q) out.f32[pos + q] = static_cast<float>(pair_f[q]);
@@ -193,8 +193,10 @@ template <bool Contact, KernelKind K, int Level, bool VarH, bool Single, bool Co
     P.corr.set(i, C);
     if (sp.density_form)
         P.L.set(i, A * (1.0 / P.rho[i]));  // sum_j (m_j / rho_i) ...: C = I in this form
-    else
+    else if constexpr (Corr)
         P.L.set(i, A * C.transpose());
+    else
+        P.L.set(i, A);  // A I^T is A to the bit: A has no -0 (its sums start at +0), so a + 0 + 0 = a
 }
 
 /// The block loop at one level and smoothing; its scratch is per thread and kept, so nothing is allocated

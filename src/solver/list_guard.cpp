@@ -96,13 +96,14 @@ void ListGuard::reset(const Particles& P, const std::vector<SymmetryPlane>& plan
 
     pair_start_.assign(nc + 1, 0);
     near_.clear();
+    // Each pair of cells once: the 62 offsets after (0, 0, 0) in (dx, dy, dz) order, half the lookups of
+    // all 124. stale() treats a pair of cells symmetrically, so which of the two lists the other is moot.
     for (std::size_t c = 0; c < nc; ++c) {
-        for (int dx = -2; dx <= 2; ++dx)
-            for (int dy = -2; dy <= 2; ++dy)
-                for (int dz = -2; dz <= 2; ++dz) {
+        for (int dx = 0; dx <= 2; ++dx)
+            for (int dy = dx == 0 ? 0 : -2; dy <= 2; ++dy)
+                for (int dz = dx == 0 && dy == 0 ? 1 : -2; dz <= 2; ++dz) {
                     const std::uint32_t o = find(coords[c].x + dx, coords[c].y + dy, coords[c].z + dz);
-                    if (o == none || o <= c) continue;
-                    near_.push_back(o);
+                    if (o != none) near_.push_back(o);
                 }
         pair_start_[c + 1] = static_cast<std::uint32_t>(near_.size());
     }

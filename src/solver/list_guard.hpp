@@ -52,7 +52,7 @@ private:
     std::vector<std::uint8_t> plane_mask_;   // bit q: real i had a ghost for plane q
     std::vector<std::uint32_t> cell_start_;  // points of cell c: members_[cell_start_[c] ..)
     std::vector<std::uint32_t> members_;     // point indices grouped by cell
-    std::vector<std::uint32_t> pair_start_;  // cells near c (c' > c): near_[pair_start_[c] ..)
+    std::vector<std::uint32_t> pair_start_;  // cells near c (each pair once): near_[pair_start_[c] ..)
     std::vector<std::uint32_t> near_;        // neighbouring cell index
     std::vector<double> own_;                // each real's list radius, or empty: reach for all
     // Scratch of stale(): per cell mean displacement and spread.
