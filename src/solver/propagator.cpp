@@ -171,9 +171,11 @@ void Propagator::predict(double dt, bool half_kick) {
     const std::size_t n = P_.n_real;
     const Material& mat = cfg_.material;
     const double G = mat.shear_modulus();
-    // Round-robin chunks: the plastic returns (the costly part) crowd into the impact zone, which a plain
-    // static split hands to one thread. Each particle is independent, so the result is unchanged.
-#pragma omp parallel for schedule(static, 256)
+    // One contiguous block per thread, the split of the pair passes and the constitutive update, so each
+    // core updates the particles whose lines it holds. Round-robin chunks of 256 (for the plastic returns,
+    // which crowd into the impact zone) were slower on two threads: the lines moved between the cores'
+    // caches every step (docs/performance.md). Each particle is independent: the split changes no result.
+#pragma omp parallel for schedule(static)
     for (std::size_t i = 0; i < n; ++i) {
         P_.r.x[i] += dt * v0_.x[i] + 0.5 * dt * dt * a0_.x[i];
         P_.r.y[i] += dt * v0_.y[i] + 0.5 * dt * dt * a0_.y[i];
@@ -200,8 +202,8 @@ void Propagator::correct(double dt) {
     const Material& mat = cfg_.material;
     const double G = mat.shear_modulus();
     const double hdt = 0.5 * dt;
-    // Round-robin chunks, as in predict().
-#pragma omp parallel for schedule(static, 256)
+    // One contiguous block per thread, as in predict().
+#pragma omp parallel for schedule(static)
     for (std::size_t i = 0; i < n; ++i) {
         P_.v.x[i] = v0_.x[i] + hdt * (a0_.x[i] + P_.acc.x[i]);
         P_.v.y[i] = v0_.y[i] + hdt * (a0_.y[i] + P_.acc.y[i]);
