@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <numeric>
 #include <span>
+#include <vector>
 
 #include "core/cell_grid.hpp"
 
@@ -35,12 +36,16 @@ FragmentCatalog find_fragments(const Particles& P, double d_link) {
     grid.build(x, y, z, d_link);
     UnionFind uf(n);
     const double l2 = d_link * d_link;
-    for (std::uint32_t i = 0; i < n; ++i)
-        grid.for_each_candidate(i, [&](std::uint32_t j) {
-            if (j <= i) return;
-            const double dx = x[i] - x[j], dy = y[i] - y[j], dz = z[i] - z[j];
-            if (dx * dx + dy * dy + dz * dz < l2) uf.unite(i, j);
-        });
+    // The links of i within d_link, by the neighbour build's (vectorised) scan: the candidates in the same
+    // order with the same distance test, so the same unions in the same order as a scalar loop.
+    const Isa isa = best_isa();
+    std::vector<std::uint32_t> near;
+    for (std::uint32_t i = 0; i < n; ++i) {
+        if (const std::size_t room = grid.candidate_count(i) + 8; near.size() < room) near.resize(2 * room);
+        const std::uint32_t m = grid.append_within(i, l2, near.data(), isa);
+        for (std::uint32_t k = 0; k < m; ++k)
+            if (near[k] > i) uf.unite(i, near[k]);
+    }
 
     std::vector<std::uint32_t> root_id(n, UINT32_MAX);
     std::vector<Fragment> frags;

@@ -94,6 +94,15 @@ void CellGrid::build(std::span<const double> x, std::span<const double> y, std::
     }
 }
 
+std::uint32_t CellGrid::append_within(std::uint32_t i, double r2max, std::uint32_t* out, Isa isa) const {
+#if FRAGSPH_ISA_LEVELS
+    if (isa == Isa::V4) return append_within_v4(i, r2max, out);
+    if (isa == Isa::V3) return append_within_v3(i, r2max, out);
+#endif
+    (void)isa;
+    return append_within(i, r2max, out);
+}
+
 std::size_t CellGrid::heap_bytes() const {
     return fragsph::heap_bytes(keys_, order_, merged_, sorted_keys_, cell_start_, cell_of_, slot_of_, sx_,
                                sy_, sz_, ranges_);

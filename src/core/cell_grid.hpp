@@ -18,16 +18,6 @@ public:
     /// thread effects: the order within a cell is the particle index order.
     void build(std::span<const double> x, std::span<const double> y, std::span<const double> z, double cell);
 
-    /// Calls f(j) for every point j in the 27 cells around point i's cell, in a fixed order.
-    template <class F>
-    void for_each_candidate(std::uint32_t i, F&& f) const {
-        const std::uint32_t c = cell_of_[i];
-        for (int k = 0; k < 9; ++k) {
-            const auto [lo, hi] = ranges_[9 * c + k];
-            for (std::uint32_t s = lo; s < hi; ++s) f(order_[s]);
-        }
-    }
-
     /// The number of points in the 27 cells around point i's cell (i included): room append_within needs.
     std::uint32_t candidate_count(std::uint32_t i) const {
         std::uint32_t total = 0;
@@ -56,6 +46,10 @@ public:
         }
         return m;
     }
+
+    /// append_within at instruction-set level isa (the scalar scan in a build without levels); out needs
+    /// room for candidate_count(i) + 8. Every level gives the same list.
+    std::uint32_t append_within(std::uint32_t i, double r2max, std::uint32_t* out, Isa isa) const;
 
 #if FRAGSPH_ISA_LEVELS
     /// append_within at the AVX-512 level (cell_grid_avx512.cpp): eight candidates at a time, the kept ones

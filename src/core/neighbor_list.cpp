@@ -29,7 +29,6 @@ void NeighborList::build(const Particles& P, const CellGrid& grid, std::span<con
 
 void NeighborList::build(const Particles& P, const CellGrid& grid, double radius, const double* own,
                          Isa isa) {
-    (void)isa;  // without FRAGSPH_ISA_LEVELS there is only the scalar scan
     const std::size_t n = P.n_real;
     offset.resize(n + 1);
     offset[0] = 0;
@@ -53,13 +52,7 @@ void NeighborList::build(const Particles& P, const CellGrid& grid, double radius
             if (buf.size() < room) buf.resize(room + room / 8);
             std::uint32_t* out = buf.data() + used;
             const double r2max = own ? own[i] * own[i] : radius * radius;
-#if FRAGSPH_ISA_LEVELS
-            const std::uint32_t m = isa == Isa::V4   ? grid.append_within_v4(id, r2max, out)
-                                    : isa == Isa::V3 ? grid.append_within_v3(id, r2max, out)
-                                                     : grid.append_within(id, r2max, out);
-#else
-            const std::uint32_t m = grid.append_within(id, r2max, out);
-#endif
+            const std::uint32_t m = grid.append_within(id, r2max, out, isa);
             offset[i + 1] = m, used += m;
         }
 #pragma omp barrier
