@@ -67,7 +67,7 @@ template <bool Contact, KernelKind K, int Level, bool VarH, bool Single, bool Co
     const std::size_t cap = s1 - s0 + lanes::kLanes;
     if (scr.cols.size() < kFields * cap) scr.cols.resize(kFields * cap);
     if (scr.j.size() < cap) scr.j.resize(cap);
-    std::uint32_t* J = scr.j.data();  // the gathered pairs' indices, then the kept ones at the front
+    std::uint32_t* J = scr.j.data();  // the gathered pairs' indices (the kept ones go to the pair block)
     double *X = scr.cols.data(), *Y = X + cap, *Z = Y + cap, *U = Z + cap, *V = U + cap, *W = V + cap;
     double *VOL = W + cap, *R2 = VOL + cap, *CW = R2 + cap, *F = CW + cap, *HH = F + cap;
 
