@@ -7,8 +7,9 @@
  *
  *  Stage 1 binds the pass (its arithmetic more than its loads: bench BM_ForcePassCachedRecords), so it
  *  does as little as it can: the stress force sum_j V_j (T_i + T_j) g_ij is summed as
- *  T_i sum_j V_j g_ij + sum_j V_j T_j g_ij (9 adds per pair fewer), and the differences go to the scratch
- *  raw, for the lanes to form v_ij . r_ij, r_ij^2 and v_ij . g_ij. */
+ *  T_i sum_j V_j g_ij + sum_j V_j T_j g_ij (9 adds per pair fewer), in the 8 fixed lanes as the
+ *  viscosity (so the vector levels add whole vectors, not one lane after the other), and the differences
+ *  go to the scratch raw, for the lanes to form v_ij . r_ij, r_ij^2 and v_ij . g_ij. */
 #include "physics/force_pairs.hpp"
 
 #include "physics/gather_avx2.hpp"
@@ -52,20 +53,18 @@ template <int Level, bool VarH, bool Single>
     double *DX = col[0], *DY = col[1], *DZ = col[2], *DVX = col[3], *DVY = col[4], *DVZ = col[5];
     double *F = col[6], *CS = col[7], *RHO = col[8], *MASS = col[9], *HH = col[10];
 
-    // Stage 1, in list order: the stress force (loads of the 9 T_j dominate, so it stays here), and the
-    // differences and neighbour fields the viscosity needs, into the scratch.
+    // Stage 1: the stress force (loads of the 9 T_j dominate, so it stays here), pair k in lane k mod 8 of
+    // its sums, and the differences and neighbour fields the viscosity needs, into the scratch.
     const double* Ti = me.T;
-    double fsx = 0.0, fsy = 0.0, fsz = 0.0, sux = 0.0, suy = 0.0, suz = 0.0;
+    alignas(64) double su[3][lanes::kLanes] = {}, fs[3][lanes::kLanes] = {};
     std::uint32_t t = 0;
 #if FRAGSPH_ISA_LEVELS
     if constexpr (Level >= 3) {
-        double su[3] = {}, fs[3] = {};
         const avx512::ForceColumns c{DX, DY, DZ, DVX, DVY, DVZ, F, CS, RHO, MASS};
         if constexpr (Level == 4)
             t = avx512::gather_force<VarH>(nodes, me, pj, pf, m, c, HH, su, fs);
         else
             t = avx2::gather_force<VarH>(nodes, me, pj, pf, m, c, HH, su, fs);
-        sux = su[0], suy = su[1], suz = su[2], fsx = fs[0], fsy = fs[1], fsz = fs[2];
     }
 #endif
     for (; t < m; ++t) {  // the pairs, or what the wide loop left of them
@@ -73,7 +72,9 @@ template <int Level, bool VarH, bool Single>
         const double f = static_cast<double>(pf[t]);
         const double dx = me.x - nb.x, dy = me.y - nb.y, dz = me.z - nb.z;
         const double gx = dx * f, gy = dy * f, gz = dz * f;
-        add_split_stress_pair(nb.T, nb.vol, gx, gy, gz, sux, suy, suz, fsx, fsy, fsz);
+        const std::uint32_t l = t % lanes::kLanes;
+        add_split_stress_pair(nb.T, nb.vol, gx, gy, gz, su[0][l], su[1][l], su[2][l], fs[0][l], fs[1][l],
+                              fs[2][l]);
         const double dvx = me.vx - nb.vx, dvy = me.vy - nb.vy, dvz = me.vz - nb.vz;
         DX[t] = dx, DY[t] = dy, DZ[t] = dz, DVX[t] = dvx, DVY[t] = dvy, DVZ[t] = dvz, F[t] = f;
         CS[t] = nb.cs, RHO[t] = nb.rho, MASS[t] = nb.mass;
@@ -107,6 +108,8 @@ template <int Level, bool VarH, bool Single>
             mu_lane[l] = std::max(mu_lane[l], vr < 0.0 ? -mu : 0.0);
         }
     }
+    const double sux = lanes::sum(su[0]), suy = lanes::sum(su[1]), suz = lanes::sum(su[2]);
+    double fsx = lanes::sum(fs[0]), fsy = lanes::sum(fs[1]), fsz = lanes::sum(fs[2]);
     fsx += Ti[0] * sux + Ti[1] * suy + Ti[2] * suz;
     fsy += Ti[3] * sux + Ti[4] * suy + Ti[5] * suz;
     fsz += Ti[6] * sux + Ti[7] * suy + Ti[8] * suz;

@@ -96,8 +96,9 @@ template <bool Contact, bool PairSupport = false>
 }
 
 /// Pass 2's stage 1 for the first (count / 4) * 4 pairs, as avx512::gather_force (the same columns, the
-/// same sums pair after pair in list order); with VarH also each pair's mean smoothing length into hh. The
-/// factors are doubles, or floats (single-precision pairs) widened exactly on load.
+/// same sums in the same lanes: a group of four starting at s fills lanes s mod 8 to s mod 8 + 3); with VarH
+/// also each pair's mean smoothing length into hh. The factors are doubles, or floats (single-precision
+/// pairs) widened exactly on load.
 [[gnu::target("arch=x86-64-v3")]] inline __m256d load_factors(const double* p) {
     return _mm256_loadu_pd(p);
 }
@@ -105,45 +106,60 @@ template <bool Contact, bool PairSupport = false>
     return _mm256_cvtps_pd(_mm_loadu_ps(p));
 }
 
+/// One group of four pairs from s of pass 2's stage 1, its sums added to a (su x y z, fs x y z).
+template <bool VarH, class FT>
+[[gnu::target("arch=x86-64-v3"), gnu::always_inline]] inline void force_group(
+    const ForceNode* nodes, const std::uint32_t* pj, const FT* pf, std::uint32_t s,
+    const avx512::ForceColumns& col, double* hh, const __m256d m[7], __m256d a[6]) {
+    const __m256d mx = m[0], my = m[1], mz = m[2], mvx = m[3], mvy = m[4], mvz = m[5], mh = m[6];
+    const __m256d half = _mm256_set1_pd(0.5);
+    // Quarter k of the four records: x y z vx | vy vz vol mass | rho cs T0 T1 | T2 T3 T4 T5 | T6 T7 T8 h.
+    __m256d c[5][4];
+    for (int k = 0; k < 5; ++k) {
+        __m256d r[4];
+        for (int q = 0; q < 4; ++q) r[q] = _mm256_load_pd(&nodes[pj[s + q]].x + 4 * k);
+        transpose4(r, c[k]);
+    }
+    const __m256d f = load_factors(pf + s);
+    const __m256d dx = _mm256_sub_pd(mx, c[0][0]), dy = _mm256_sub_pd(my, c[0][1]),
+                  dz = _mm256_sub_pd(mz, c[0][2]);
+    const __m256d gx = _mm256_mul_pd(dx, f), gy = _mm256_mul_pd(dy, f), gz = _mm256_mul_pd(dz, f);
+    const __m256d vol = c[1][2];
+    const __m256d ux = _mm256_mul_pd(vol, gx), uy = _mm256_mul_pd(vol, gy), uz = _mm256_mul_pd(vol, gz);
+    a[0] = _mm256_add_pd(a[0], ux), a[1] = _mm256_add_pd(a[1], uy), a[2] = _mm256_add_pd(a[2], uz);
+    a[3] = _mm256_add_pd(a[3], stress_row(c[2][2], c[2][3], c[3][0], ux, uy, uz));
+    a[4] = _mm256_add_pd(a[4], stress_row(c[3][1], c[3][2], c[3][3], ux, uy, uz));
+    a[5] = _mm256_add_pd(a[5], stress_row(c[4][0], c[4][1], c[4][2], ux, uy, uz));
+    _mm256_storeu_pd(col.dx + s, dx), _mm256_storeu_pd(col.dy + s, dy), _mm256_storeu_pd(col.dz + s, dz);
+    _mm256_storeu_pd(col.dvx + s, _mm256_sub_pd(mvx, c[0][3]));
+    _mm256_storeu_pd(col.dvy + s, _mm256_sub_pd(mvy, c[1][0]));
+    _mm256_storeu_pd(col.dvz + s, _mm256_sub_pd(mvz, c[1][1]));
+    _mm256_storeu_pd(col.f + s, f), _mm256_storeu_pd(col.mass + s, c[1][3]);
+    _mm256_storeu_pd(col.rho + s, c[2][0]), _mm256_storeu_pd(col.cs + s, c[2][1]);
+    if constexpr (VarH) _mm256_storeu_pd(hh + s, _mm256_mul_pd(half, _mm256_add_pd(mh, c[4][3])));
+}
+
 template <bool VarH, class FT>
 [[gnu::target("arch=x86-64-v3")]] inline std::uint32_t gather_force(
     const ForceNode* nodes, const ForceNode& me, const std::uint32_t* pj, const FT* pf, std::uint32_t count,
-    const avx512::ForceColumns& col, double* hh, double su[3], double fs[3]) {
+    const avx512::ForceColumns& col, double* hh, double (*su)[8], double (*fs)[8]) {
     static_assert(sizeof(ForceNode) == 192 && alignof(ForceNode) >= 32, "quarters of 32 aligned bytes");
-    const __m256d mx = _mm256_set1_pd(me.x), my = _mm256_set1_pd(me.y), mz = _mm256_set1_pd(me.z);
-    const __m256d mvx = _mm256_set1_pd(me.vx), mvy = _mm256_set1_pd(me.vy), mvz = _mm256_set1_pd(me.vz);
-    const __m256d mh = _mm256_set1_pd(me.h), half = _mm256_set1_pd(0.5);
-    alignas(32) double lane[6][4];
+    const __m256d m[7] = {_mm256_set1_pd(me.x),  _mm256_set1_pd(me.y),  _mm256_set1_pd(me.z),
+                          _mm256_set1_pd(me.vx), _mm256_set1_pd(me.vy), _mm256_set1_pd(me.vz),
+                          _mm256_set1_pd(me.h)};
+    __m256d lo[6], hi[6];  // lanes 0-3 and 4-7 of su (x, y, z) and fs (x, y, z)
+    for (int c = 0; c < 3; ++c) {
+        lo[c] = _mm256_loadu_pd(su[c]), hi[c] = _mm256_loadu_pd(su[c] + 4);
+        lo[3 + c] = _mm256_loadu_pd(fs[c]), hi[3 + c] = _mm256_loadu_pd(fs[c] + 4);
+    }
     std::uint32_t s = 0;
-    for (; s + 4 <= count; s += 4) {
-        // Quarter k of the four records: x y z vx | vy vz vol mass | rho cs T0 T1 | T2 T3 T4 T5 | T6 T7 T8 h.
-        __m256d c[5][4];
-        for (int k = 0; k < 5; ++k) {
-            __m256d r[4];
-            for (int q = 0; q < 4; ++q) r[q] = _mm256_load_pd(&nodes[pj[s + q]].x + 4 * k);
-            transpose4(r, c[k]);
-        }
-        const __m256d f = load_factors(pf + s);
-        const __m256d dx = _mm256_sub_pd(mx, c[0][0]), dy = _mm256_sub_pd(my, c[0][1]),
-                      dz = _mm256_sub_pd(mz, c[0][2]);
-        const __m256d gx = _mm256_mul_pd(dx, f), gy = _mm256_mul_pd(dy, f), gz = _mm256_mul_pd(dz, f);
-        const __m256d vol = c[1][2];
-        const __m256d ux = _mm256_mul_pd(vol, gx), uy = _mm256_mul_pd(vol, gy), uz = _mm256_mul_pd(vol, gz);
-        _mm256_store_pd(lane[0], ux), _mm256_store_pd(lane[1], uy), _mm256_store_pd(lane[2], uz);
-        _mm256_store_pd(lane[3], stress_row(c[2][2], c[2][3], c[3][0], ux, uy, uz));
-        _mm256_store_pd(lane[4], stress_row(c[3][1], c[3][2], c[3][3], ux, uy, uz));
-        _mm256_store_pd(lane[5], stress_row(c[4][0], c[4][1], c[4][2], ux, uy, uz));
-        _mm256_storeu_pd(col.dx + s, dx), _mm256_storeu_pd(col.dy + s, dy), _mm256_storeu_pd(col.dz + s, dz);
-        _mm256_storeu_pd(col.dvx + s, _mm256_sub_pd(mvx, c[0][3]));
-        _mm256_storeu_pd(col.dvy + s, _mm256_sub_pd(mvy, c[1][0]));
-        _mm256_storeu_pd(col.dvz + s, _mm256_sub_pd(mvz, c[1][1]));
-        _mm256_storeu_pd(col.f + s, f), _mm256_storeu_pd(col.mass + s, c[1][3]);
-        _mm256_storeu_pd(col.rho + s, c[2][0]), _mm256_storeu_pd(col.cs + s, c[2][1]);
-        if constexpr (VarH) _mm256_storeu_pd(hh + s, _mm256_mul_pd(half, _mm256_add_pd(mh, c[4][3])));
-        for (int l = 0; l < 4; ++l) {
-            su[0] += lane[0][l], su[1] += lane[1][l], su[2] += lane[2][l];
-            fs[0] += lane[3][l], fs[1] += lane[4][l], fs[2] += lane[5][l];
-        }
+    for (; s + 8 <= count; s += 8)
+        force_group<VarH>(nodes, pj, pf, s, col, hh, m, lo),
+            force_group<VarH>(nodes, pj, pf, s + 4, col, hh, m, hi);
+    if (s + 4 <= count) force_group<VarH>(nodes, pj, pf, s, col, hh, m, lo), s += 4;
+    for (int c = 0; c < 3; ++c) {
+        _mm256_storeu_pd(su[c], lo[c]), _mm256_storeu_pd(su[c] + 4, hi[c]);
+        _mm256_storeu_pd(fs[c], lo[3 + c]), _mm256_storeu_pd(fs[c] + 4, hi[3 + c]);
     }
     return s;
 }

@@ -3,7 +3,7 @@
  *  AVX-512 level: the neighbours of a particle, eight at a time, loaded as whole 64-byte records and
  *  transposed into columns. Pass 1's loop then forms the differences in vectors and compacts the pairs
  *  within the support with a compress (~9 instructions per listed pair instead of ~30). Pass 2's forms its
- *  per-pair terms in vectors and adds them to the stress sums one lane after the other. Both perform the
+ *  per-pair terms in vectors and adds them to the stress sums' fixed lanes. Both perform the
  *  same IEEE operations in the same order as the scalar loops, so every level gives the same bits (test
  *  IsaLevels). */
 #pragma once
@@ -44,14 +44,32 @@ struct PairColumns {
     c[3] = _mm512_shuffle_f64x2(u[3], u[7], 0x88), c[7] = _mm512_shuffle_f64x2(u[3], u[7], 0xDD);
 }
 
+/// The first four fields of eight records as four columns: c[k] holds field k of records 0..7. Each
+/// register takes two half records (0 and 2, 1 and 3, 4 and 6, 5 and 7), so two rounds of shuffles put
+/// them in order: 8 shuffles against transpose8's 24.
+[[gnu::target("arch=x86-64-v4")]] inline void transpose8x4(const double* const r[8], __m512d c[4]) {
+    __m512d w[4];
+    for (int p = 0; p < 2; ++p)
+        for (int q = 0; q < 2; ++q) {
+            const int a = 4 * p + q;  // records a and a + 2
+            w[2 * p + q] =
+                _mm512_insertf64x4(_mm512_castpd256_pd512(_mm256_load_pd(r[a])), _mm256_load_pd(r[a + 2]), 1);
+        }
+    const __m512d lo01 = _mm512_unpacklo_pd(w[0], w[1]), hi01 = _mm512_unpackhi_pd(w[0], w[1]);
+    const __m512d lo23 = _mm512_unpacklo_pd(w[2], w[3]), hi23 = _mm512_unpackhi_pd(w[2], w[3]);
+    c[0] = _mm512_shuffle_f64x2(lo01, lo23, 0x88), c[2] = _mm512_shuffle_f64x2(lo01, lo23, 0xDD);
+    c[1] = _mm512_shuffle_f64x2(hi01, hi23, 0x88), c[3] = _mm512_shuffle_f64x2(hi01, hi23, 0xDD);
+}
+
 /// The kept lanes of v, packed to the front, stored at dst (a whole lane group is written).
 [[gnu::target("arch=x86-64-v4")]] inline void put_kept(double* dst, __mmask8 keep, __m512d v) {
     _mm512_storeu_pd(dst, _mm512_maskz_compress_pd(keep, v));
 }
 
-/// Appends the pairs within skip_r2 among the first (count / 8) * 8 listed neighbours idx[0 ..) of `me` to
-/// the columns from index m on, their indices to pj[m ..), and returns the new m. Each compressed store
-/// writes a whole lane group; the caller's slack of one group absorbs what lies past the kept pairs.
+/// Appends the pairs within skip_r2 among the `count` listed neighbours idx[0 ..) of `me` to the columns
+/// from index m on, their indices to pj[m ..), and returns the new m. Each compressed store writes a whole
+/// lane group; the caller's slack of one group absorbs what lies past the kept pairs. The last, partial
+/// group reads `me` in its idle lanes and keeps none of them.
 /// PairSupport (variable h without contact planes, where GradientNode::aux holds h): a pair is kept within
 /// its own support, r2 <= (h_i + h_j)^2 (1 + 1e-9), as the scalar loop keeps it, not within skip_r2.
 template <bool Contact, bool PairSupport = false>
@@ -64,9 +82,15 @@ template <bool Contact, bool PairSupport = false>
     const __m512d skip = _mm512_set1_pd(skip_r2), two = _mm512_set1_pd(2.0), one = _mm512_set1_pd(1.0);
     const __m512d mc2 = _mm512_set1_pd(me.aux - 2.0);
     const __m512d mh = _mm512_set1_pd(me.aux), margin = _mm512_set1_pd(1.0 + 1e-9);
-    for (std::uint32_t s = 0; s + 8 <= count; s += 8) {
+    for (std::uint32_t s = 0; s < count; s += 8) {
+        const std::uint32_t rem = count - s;
+        const __mmask8 live = rem >= 8 ? __mmask8(0xFF) : static_cast<__mmask8>((1u << rem) - 1u);
         __m512d n[8], c[8];
-        for (int q = 0; q < 8; ++q) n[q] = _mm512_loadu_pd(&nodes[idx[s + q]].x);
+        if (rem >= 8)
+            for (int q = 0; q < 8; ++q) n[q] = _mm512_loadu_pd(&nodes[idx[s + q]].x);
+        else
+            for (std::uint32_t q = 0; q < 8; ++q)
+                n[q] = _mm512_loadu_pd(q < rem ? &nodes[idx[s + q]].x : &me.x);
         transpose8(n, c);
         const __m512d dx = _mm512_sub_pd(mx, c[0]), dy = _mm512_sub_pd(my, c[1]),
                       dz = _mm512_sub_pd(mz, c[2]);
@@ -77,7 +101,8 @@ template <bool Contact, bool PairSupport = false>
             const __m512d hs = _mm512_add_pd(mh, c[7]);
             lim = _mm512_mul_pd(_mm512_mul_pd(hs, hs), margin);
         }
-        const __mmask8 keep = _mm512_cmp_pd_mask(r2, lim, _CMP_NGT_UQ);  // the scalar loop's !(r2 > lim)
+        // The scalar loop's !(r2 > lim), among the live lanes.
+        const __mmask8 keep = _mm512_mask_cmp_pd_mask(live, r2, lim, _CMP_NGT_UQ);
         put_kept(col.x + m, keep, dx), put_kept(col.y + m, keep, dy), put_kept(col.z + m, keep, dz);
         put_kept(col.r2 + m, keep, r2), put_kept(col.u + m, keep, _mm512_sub_pd(c[3], mvx));
         put_kept(col.v + m, keep, _mm512_sub_pd(c[4], mvy)),
@@ -87,7 +112,7 @@ template <bool Contact, bool PairSupport = false>
             const __mmask8 held = _mm512_cmp_pd_mask(c[7], two, _CMP_GE_OQ);
             put_kept(col.cw + m, keep, _mm512_mask_blend_pd(held, _mm512_mul_pd(c[7], mc2), one));
         }
-        const __m256i j = _mm256_loadu_si256(reinterpret_cast<const __m256i*>(idx + s));
+        const __m256i j = _mm256_maskz_loadu_epi32(live, idx + s);
         _mm256_storeu_si256(reinterpret_cast<__m256i*>(pj + m), _mm256_maskz_compress_epi32(keep, j));
         m += static_cast<std::uint32_t>(std::popcount(static_cast<unsigned>(keep)));
     }
@@ -126,9 +151,10 @@ struct ForceColumns {
 }
 
 /// Pass 2's stage 1 for the first (count / 8) * 8 pairs (pj, pf) of `me`: fills the columns, and adds to
-/// su the sums of V_j g_ij and to fs those of V_j T_j g_ij, pair after pair in list order as the scalar
-/// loop does; with VarH also each pair's mean smoothing length into hh. Returns the number of pairs done.
-/// The factors are doubles, or floats (single-precision pairs) widened exactly on load.
+/// the lanes of su the terms of sum_j V_j g_ij and to those of fs the terms of sum_j V_j T_j g_ij, pair k
+/// in lane k mod 8 (pair_lanes.hpp) as the scalar loop adds them; with VarH also each pair's mean smoothing
+/// length into hh. Returns the number of pairs done. The factors are doubles, or floats (single-precision
+/// pairs) widened exactly on load.
 [[gnu::target("arch=x86-64-v4")]] inline __m512d load_factors(const double* p) {
     return _mm512_loadu_pd(p);
 }
@@ -139,31 +165,33 @@ struct ForceColumns {
 template <bool VarH, class FT>
 [[gnu::target("arch=x86-64-v4")]] inline std::uint32_t gather_force(
     const ForceNode* nodes, const ForceNode& me, const std::uint32_t* pj, const FT* pf, std::uint32_t count,
-    const ForceColumns& col, double* hh, double su[3], double fs[3]) {
+    const ForceColumns& col, double* hh, double (*su)[8], double (*fs)[8]) {
     static_assert(sizeof(ForceNode) == 192, "three 64-byte blocks per record");
     const __m512d mx = _mm512_set1_pd(me.x), my = _mm512_set1_pd(me.y), mz = _mm512_set1_pd(me.z);
     const __m512d mvx = _mm512_set1_pd(me.vx), mvy = _mm512_set1_pd(me.vy), mvz = _mm512_set1_pd(me.vz);
     const __m512d mh = _mm512_set1_pd(me.h), half = _mm512_set1_pd(0.5);
-    alignas(64) double lane[6][8];
+    __m512d sux = _mm512_loadu_pd(su[0]), suy = _mm512_loadu_pd(su[1]), suz = _mm512_loadu_pd(su[2]);
+    __m512d fsx = _mm512_loadu_pd(fs[0]), fsy = _mm512_loadu_pd(fs[1]), fsz = _mm512_loadu_pd(fs[2]);
     std::uint32_t s = 0;
     for (; s + 8 <= count; s += 8) {
-        __m512d n[8], a[8], b[8], c[8];
+        __m512d n[8], a[8], b[8], c[4];
         for (int q = 0; q < 8; ++q) n[q] = _mm512_load_pd(&nodes[pj[s + q]].x);
         transpose8(n, a);  // x y z vx vy vz vol mass
         for (int q = 0; q < 8; ++q) n[q] = _mm512_load_pd(&nodes[pj[s + q]].rho);
         transpose8(n, b);  // rho cs T0 .. T5
-        for (int q = 0; q < 8; ++q) n[q] = _mm512_load_pd(&nodes[pj[s + q]].T[6]);
-        transpose8(n, c);  // T6 T7 T8 h (and padding)
+        const double* r[8];
+        for (int q = 0; q < 8; ++q) r[q] = &nodes[pj[s + q]].T[6];
+        transpose8x4(r, c);  // T6 T7 T8 h
         const __m512d f = load_factors(pf + s);
         const __m512d dx = _mm512_sub_pd(mx, a[0]), dy = _mm512_sub_pd(my, a[1]),
                       dz = _mm512_sub_pd(mz, a[2]);
         const __m512d gx = _mm512_mul_pd(dx, f), gy = _mm512_mul_pd(dy, f), gz = _mm512_mul_pd(dz, f);
         const __m512d ux = _mm512_mul_pd(a[6], gx), uy = _mm512_mul_pd(a[6], gy),
                       uz = _mm512_mul_pd(a[6], gz);
-        _mm512_store_pd(lane[0], ux), _mm512_store_pd(lane[1], uy), _mm512_store_pd(lane[2], uz);
-        _mm512_store_pd(lane[3], stress_row(b[2], b[3], b[4], ux, uy, uz)),
-            _mm512_store_pd(lane[4], stress_row(b[5], b[6], b[7], ux, uy, uz));
-        _mm512_store_pd(lane[5], stress_row(c[0], c[1], c[2], ux, uy, uz));
+        sux = _mm512_add_pd(sux, ux), suy = _mm512_add_pd(suy, uy), suz = _mm512_add_pd(suz, uz);
+        fsx = _mm512_add_pd(fsx, stress_row(b[2], b[3], b[4], ux, uy, uz));
+        fsy = _mm512_add_pd(fsy, stress_row(b[5], b[6], b[7], ux, uy, uz));
+        fsz = _mm512_add_pd(fsz, stress_row(c[0], c[1], c[2], ux, uy, uz));
         _mm512_storeu_pd(col.dx + s, dx), _mm512_storeu_pd(col.dy + s, dy), _mm512_storeu_pd(col.dz + s, dz);
         _mm512_storeu_pd(col.dvx + s, _mm512_sub_pd(mvx, a[3]));
         _mm512_storeu_pd(col.dvy + s, _mm512_sub_pd(mvy, a[4]));
@@ -171,11 +199,9 @@ template <bool VarH, class FT>
         _mm512_storeu_pd(col.f + s, f), _mm512_storeu_pd(col.mass + s, a[7]);
         _mm512_storeu_pd(col.rho + s, b[0]), _mm512_storeu_pd(col.cs + s, b[1]);
         if constexpr (VarH) _mm512_storeu_pd(hh + s, _mm512_mul_pd(half, _mm512_add_pd(mh, c[3])));
-        for (int l = 0; l < 8; ++l) {
-            su[0] += lane[0][l], su[1] += lane[1][l], su[2] += lane[2][l];
-            fs[0] += lane[3][l], fs[1] += lane[4][l], fs[2] += lane[5][l];
-        }
     }
+    _mm512_storeu_pd(su[0], sux), _mm512_storeu_pd(su[1], suy), _mm512_storeu_pd(su[2], suz);
+    _mm512_storeu_pd(fs[0], fsx), _mm512_storeu_pd(fs[1], fsy), _mm512_storeu_pd(fs[2], fsz);
     return s;
 }
 

@@ -77,7 +77,7 @@ template <bool Contact, KernelKind K, int Level, bool VarH, bool Single, bool Co
     if constexpr (Level == 4) {
         const avx512::PairColumns col{X, Y, Z, U, V, W, VOL, R2, CW};
         m = avx512::gather_pairs<Contact, PairSupport>(nodes, me, idx + s0, s1 - s0, skip_r2, col, J, 0);
-        s = s0 + (s1 - s0) / 8 * 8;
+        s = s1;
     } else if constexpr (Level == 3) {
         const avx512::PairColumns col{X, Y, Z, U, V, W, VOL, R2, CW};
         m = avx2::gather_pairs<Contact, PairSupport>(nodes, me, idx + s0, s1 - s0, skip_r2, col, J, 0);
