@@ -1,7 +1,7 @@
 /** @file
  *  @brief Pass 2 in two stages per particle, as pass 1 (gradient_pairs.cpp). Stage 1 reads the
  *  neighbours' records (scalar loads, or whole records transposed at the AVX2 and AVX-512 levels), sums the
- *  stress force in list order and writes what the viscosity needs to a contiguous scratch; then one loop in
+ *  stress force and writes what the viscosity needs to a contiguous scratch; then one loop in
  *  8 fixed lanes (pair_lanes.hpp) evaluates the viscosity and its heating. The viscosity is evaluated for
  *  every pair and kept for approaching ones (v_ij . r_ij < 0) by a select, so the loop has no branch.
  *

@@ -4,7 +4,7 @@
  *  the support are packed to the front by permutations from a 16-entry table, AVX2 having no compress. The
  *  same IEEE operations in the same order as the scalar loop and the same pairs in the same order, so every
  *  level gives the same bits (test IsaLevels). Pass 2's stage 1 (gather_force) likewise: four records at a
- *  time in five quarters, the per-pair terms in vectors, added to the stress sums one lane after the other.
+ *  time in five quarters, the per-pair terms in vectors, added to lanes 0-3 or 4-7 of the stress sums.
  */
 #pragma once
 
