@@ -10,6 +10,7 @@
 #include "physics/pair_lanes.hpp"
 
 #include <algorithm>
+#include <bit>
 #include <cstdint>
 #include <vector>
 
@@ -19,6 +20,17 @@ namespace {
 
 constexpr int kSums = 15;    // B (symmetric, 6) and A (9)
 constexpr int kFields = 11;  // scratch arrays per pair
+
+/// f rounded to the nearest value with a float's 24-bit significand, ties to even: the value
+/// static_cast<float>(f) holds wherever f is within float's normal range (the kernel factors are, for h from
+/// ~1e-8 to ~10 m), by integer operations on f's bits. A float conversion in the lane loop makes GCC
+/// vectorise the whole loop at half width (docs/performance.md); these keep it 64-bit throughout.
+inline double round_to_float(double f) {
+    constexpr std::uint64_t kDropped = (std::uint64_t{1} << 29) - 1;  // the 52 - 23 significand bits cut
+    std::uint64_t b = std::bit_cast<std::uint64_t>(f);
+    b += (kDropped >> 1) + ((b >> 29) & 1);  // half an ulp of the kept bits, plus one on an odd tie
+    return std::bit_cast<double>(b & ~kDropped);
+}
 
 /// Per-thread scratch of one particle: the columns, and the gathered neighbour indices.
 struct Scratch {
@@ -131,7 +143,7 @@ template <bool Contact, KernelKind K, int Level, bool VarH, bool Single, bool Co
             // Single-precision pairs: B and A are summed over the rounded factors that pass 2 will read, so
             // C_i corrects the gradients pass 2 uses (exact linear fields and angular momentum hold). A
             // compile-time switch: a run-time test here kept the lanes from vectorising (pass 1 3x slower).
-            if constexpr (Single) f = static_cast<double>(static_cast<float>(f));
+            if constexpr (Single) f = round_to_float(f);
             fk[l] = f;
             const double dx = x[l], dy = y[l], dz = z[l];
             const double fv = vol[l] * f;
