@@ -65,16 +65,6 @@ void NeighborList::build(const Particles& P, const CellGrid& grid, double radius
     }
 }
 
-std::vector<double> own_list_radii(const Particles& P, double skin) {
-    const std::size_t n = P.n_real;
-    double hmax = 0.0;
-    for (std::size_t i = 0; i < n; ++i) hmax = std::max(hmax, P.h[i]);
-    const double grow = 1.0 + skin, reach = grow * (2.0 * hmax);
-    std::vector<double> own(n);
-    for (std::size_t i = 0; i < n; ++i) own[i] = std::min(reach, grow * (P.h[i] + hmax));
-    return own;
-}
-
 double NeighborList::mean_count() const {
     const std::size_t n = offset.empty() ? 0 : offset.size() - 1;
     return n == 0 ? 0.0 : static_cast<double>(offset[n]) / static_cast<double>(n);

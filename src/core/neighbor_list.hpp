@@ -39,8 +39,4 @@ private:
     std::vector<std::vector<std::uint32_t>> scratch_;  // lists of threads 1.. in the last build
 };
 
-/// Variable h: the list radius of each real, (1 + skin)(h_i + max h) (a pair needs only h_i + h_j), at most
-/// the common reach (1 + skin) 2 max h, which is the cell size; max h over the reals.
-std::vector<double> own_list_radii(const Particles& P, double skin);
-
 }  // namespace fragsph

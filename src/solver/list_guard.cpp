@@ -24,8 +24,41 @@ std::uint64_t pack(std::int64_t x, std::int64_t y, std::int64_t z) {
 void ListGuard::reset(const Particles& P, const std::vector<SymmetryPlane>& planes, double reach,
                       std::span<const double> own) {
     reset(P, planes, reach);
+    use_radii(own);
+}
+
+void ListGuard::use_radii(std::span<const double> own) {
     own_.assign(own.begin(), own.end());
     slack_.resize(mx_.size());
+    hcell_.resize(mx_.size());
+}
+
+namespace {
+/// h of point p (a real, or a ghost: its source's, which the ghost copies when it is next updated).
+double h_of(const Particles& P, std::size_t p) {
+    return p < P.n_real ? P.h[p] : P.h[P.ghost_src[p - P.n_real]];
+}
+}  // namespace
+
+std::vector<double> ListGuard::local_radii(const Particles& P, double skin) const {
+    const std::size_t nc = mx_.size();
+    std::vector<double> H(nc, 0.0);
+    for (std::size_t c = 0; c < nc; ++c)
+        for (std::uint32_t k = cell_start_[c]; k < cell_start_[c + 1]; ++k)
+            H[c] = std::max(H[c], h_of(P, members_[k]));
+    std::vector<double> near = H;  // the largest over the cell and the cells up to two apart
+    for (std::size_t c = 0; c < nc; ++c)
+        for (std::uint32_t k = pair_start_[c]; k < pair_start_[c + 1]; ++k) {
+            const std::uint32_t o = near_[k];
+            near[c] = std::max(near[c], H[o]), near[o] = std::max(near[o], H[c]);
+        }
+    const double grow = 1.0 + skin;
+    std::vector<double> own(P.n_real);
+    for (std::size_t c = 0; c < nc; ++c)
+        for (std::uint32_t k = cell_start_[c]; k < cell_start_[c + 1]; ++k)
+            if (const std::uint32_t p = members_[k]; p < P.n_real)
+                own[p] = std::min(reach_, grow * (P.h[p] + near[c]));
+    return own;
 }
 
 void ListGuard::reset(const Particles& P, const std::vector<SymmetryPlane>& planes, double reach) {
@@ -150,10 +183,13 @@ bool ListGuard::stale(const Particles& P, const std::vector<SymmetryPlane>& plan
         spread_[c] = std::sqrt(r2);
         spread_max = std::max(spread_max, spread_[c]);
         if (!own_.empty()) {  // ghosts list nothing: only the reals' radii bound what is missing
-            double s = std::numeric_limits<double>::infinity();
-            for (std::uint32_t k = lo; k < hi; ++k)
-                if (const std::uint32_t p = members_[k]; p < n) s = std::min(s, own_[p] - P.h[p]);
-            slack_[c] = s;
+            double s = std::numeric_limits<double>::infinity(), hc = 0.0;
+            for (std::uint32_t k = lo; k < hi; ++k) {
+                const std::uint32_t p = members_[k];
+                if (p < n) s = std::min(s, own_[p] - P.h[p]);
+                hc = std::max(hc, h_of(P, p));
+            }
+            slack_[c] = s, hcell_[c] = hc;
         }
     }
     // Pairs within a cell and between cells up to two apart.
@@ -168,7 +204,7 @@ bool ListGuard::stale(const Particles& P, const std::vector<SymmetryPlane>& plan
         if (own_.empty())
             excess = std::max(excess, support - (reach_ - 2.0 * spread_[c]));
         else
-            excess = std::max(excess, 0.5 * support - (slack_[c] - 2.0 * spread_[c]));
+            excess = std::max(excess, hcell_[c] - (slack_[c] - 2.0 * spread_[c]));
         lo_x = std::min(lo_x, mx_[c]), lo_y = std::min(lo_y, my_[c]), lo_z = std::min(lo_z, mz_[c]);
         hi_x = std::max(hi_x, mx_[c]), hi_y = std::max(hi_y, my_[c]), hi_z = std::max(hi_z, mz_[c]);
         for (std::uint32_t k = pair_start_[c]; k < pair_start_[c + 1]; ++k) {
@@ -178,7 +214,8 @@ bool ListGuard::stale(const Particles& P, const std::vector<SymmetryPlane>& plan
             if (own_.empty())
                 excess = std::max(excess, support - (reach_ - closing));  // two apart: the gap is reach too
             else  // i in c misses j in c' (or the reverse) only if |r_ij| was >= R_i (>= R_j)
-                excess = std::max(excess, 0.5 * support - (std::min(slack_[c], slack_[o]) - closing));
+                excess = std::max(
+                    excess, std::max(hcell_[c], hcell_[o]) - (std::min(slack_[c], slack_[o]) - closing));
         }
     }
     if (excess >= 0.0) return true;
@@ -190,7 +227,7 @@ bool ListGuard::stale(const Particles& P, const std::vector<SymmetryPlane>& plan
 
 std::size_t ListGuard::heap_bytes() const {
     return fragsph::heap_bytes(x0_, y0_, z0_, plane_mask_, cell_start_, members_, pair_start_, near_, own_,
-                               mx_, my_, mz_, spread_, slack_);
+                               mx_, my_, mz_, spread_, slack_, hcell_);
 }
 
 }  // namespace fragsph

@@ -11,10 +11,11 @@
  * points of their own (displaced as the mirror of their source); a particle that had no ghost for a plane at
  * the build and now comes within the support of it needs one, so that also forces a rebuild.
  *
- *  With variable h the lists may be built to a radius of each real's own, R_i >= h_i + max h (plus the
- *  skin): a pair then needs |r_ij| < h_i + h_j now, and an unlisted one was at least max(R_i, gap) apart,
- *  so the bound above holds with the support replaced by max h(t) and the reach by the least R_i - h_i(t)
- *  of the reals in the two cells.
+ *  With variable h the lists are built to a radius of each real's own, R_i = (h_i + H_c)(1 + skin), H_c
+ *  the largest h at the build in i's cell and the cells up to two apart (local_radii): a pair then needs
+ *  |r_ij| < h_i + h_j now, and an unlisted one was at least max(R_i, gap) apart, so the bound above holds
+ *  for a pair of cells with the support replaced by the larger h(t) in the two cells and the reach by the
+ *  least R_i - h_i(t) of the reals in them. One grown h thus lengthens only the lists near it.
  *
  *  Compared with one global bound on the displacement relative to the mean motion, this keeps the lists
  *  while a body is compressed against a plane (its ghosts approach its far side at twice the speed, but
@@ -39,6 +40,13 @@ public:
     /// the pair support h_i + h_j of variable h.
     void reset(const Particles& P, const std::vector<SymmetryPlane>& planes, double reach,
                std::span<const double> own);
+    /// After reset(P, planes, reach): each real's list radius min(reach, (h_i + H_c)(1 + skin)), H_c the
+    /// largest h of the points in its cell and the cells up to two apart. Build the lists to these and
+    /// hand them to use_radii: the guard is then valid at the build with a margin of skin (h_i + H_c).
+    std::vector<double> local_radii(const Particles& P, double skin) const;
+    /// The lists were built to the radii `own` (variable h): stale() tests each pair of cells against
+    /// the larger h(t) of the two.
+    void use_radii(std::span<const double> own);
 
     /// True once some pair may have come within `support` without being listed; with radii of the reals'
     /// own, within h_i + h_j (P.h), where `support` is twice the largest h now.
@@ -58,6 +66,7 @@ private:
     // Scratch of stale(): per cell mean displacement and spread.
     mutable std::vector<double> mx_, my_, mz_, spread_;
     mutable std::vector<double> slack_;  // with own radii: least R_i - h_i(t) of the cell's reals
+    mutable std::vector<double> hcell_;  // with own radii: largest h(t) of the cell's points
 };
 
 }  // namespace fragsph

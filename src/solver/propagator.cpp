@@ -80,11 +80,13 @@ void Propagator::rebuild_lists() {
         nl_.build(P_, grid_, reach);
         guard_.reset(P_, cfg_.planes, reach);
     } else {
-        // A pair needs h_i + h_j: i lists to (h_i + max h)(1 + skin), not to the reach 2 max h (1 + skin),
-        // which one grown h would impose on every list (up to twice the pairs).
-        const std::vector<double> own = own_list_radii(P_, cfg_.sph.skin);
+        // A pair needs h_i + h_j: i lists to (h_i + H)(1 + skin), H the largest h within two cells of i
+        // (ListGuard::local_radii), not to the reach 2 max h (1 + skin), which one grown h would impose on
+        // every list (up to twice the pairs).
+        guard_.reset(P_, cfg_.planes, reach);
+        const std::vector<double> own = guard_.local_radii(P_, cfg_.sph.skin);
         nl_.build(P_, grid_, own);
-        guard_.reset(P_, cfg_.planes, reach, own);
+        guard_.use_radii(own);
     }
     built_ = true;
     ++rebuilds_;

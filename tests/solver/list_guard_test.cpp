@@ -157,30 +157,46 @@ TEST(ListGuard, PairClosingAcrossNeighbouringCellsIsStale) {
     }
 }
 
-// Variable h: lists to each real's own radius (h_i + max h)(1 + skin) (own_list_radii, as the propagator
-// builds them), then random motions and growing h. Whenever the guard keeps the lists, no pair within
-// h_i + h_j is missing; and the own radii list fewer pairs than the common reach.
+namespace {
+/// The list radii of one global rule, (1 + skin)(h_i + max h): the local radii's reference.
+std::vector<double> radii_to_the_largest_h(const Particles& P, double skin) {
+    const double hmax = *std::max_element(P.h.begin(), P.h.begin() + static_cast<std::ptrdiff_t>(P.n_real));
+    std::vector<double> own(P.n_real);
+    for (std::size_t i = 0; i < P.n_real; ++i) own[i] = (1.0 + skin) * (P.h[i] + hmax);
+    return own;
+}
+}  // namespace
+
+// Variable h: lists to each real's own radius (h_i + H)(1 + skin), H the largest h within two cells
+// (ListGuard::local_radii, as the propagator builds them), then random motions and growing h. Whenever the
+// guard keeps the lists, no pair within h_i + h_j is missing; and the own radii list fewer pairs than the
+// radii to the largest h, which list fewer than the common reach.
 TEST(ListGuard, OwnRadiiNeverMissAPairWithinTheirSupport) {
     const std::vector<SymmetryPlane> planes{{2, 0.0}};
     constexpr double skin = 0.1;
     std::mt19937_64 rng(17);
     std::normal_distribution<double> g(0.0, 1.0);
     std::uniform_real_distribution<double> u(0.0, 1.0);
-    int kept = 0, stale = 0;
+    int kept = 0, stale = 0, shorter = 0;
     for (int trial = 0; trial < 60; ++trial) {
         Particles P = cloud(700, 300 + trial);
         P.h.assign(P.size(), 0.0);
         for (std::size_t i = 0; i < P.n_real; ++i) P.h[i] = 0.06 + 0.05 * u(rng) * u(rng);  // a few large
         const double hmax = *std::max_element(P.h.begin(), P.h.end()), reach = (1.0 + skin) * 2.0 * hmax;
         build_ghosts(P, planes, reach);
-        const std::vector<double> own = own_list_radii(P, skin);
         Built b;
         b.grid.build(P.r.x, P.r.y, P.r.z, reach);
+        b.guard.reset(P, planes, reach);
+        const std::vector<double> own = b.guard.local_radii(P, skin);
         b.nl.build(P, b.grid, own);
-        b.guard.reset(P, planes, reach, own);
-        NeighborList common;
+        b.guard.use_radii(own);
+        NeighborList to_max_h, common;
+        to_max_h.build(P, b.grid, radii_to_the_largest_h(P, skin));
         common.build(P, b.grid, reach);
-        EXPECT_LT(b.nl.index.size(), common.index.size());
+        EXPECT_LE(b.nl.index.size(), to_max_h.index.size());
+        shorter += b.nl.index.size() < to_max_h.index.size() ? 1 : 0;
+        EXPECT_LT(to_max_h.index.size(), common.index.size());
+        for (std::size_t i = 0; i < P.n_real; ++i) ASSERT_GE(own[i], (1.0 + skin) * 2.0 * P.h[i]) << i;
         const double amp = 0.0004 * (trial % 20 + 1), grow = 0.004 * (trial % 10);
         for (std::size_t i = 0; i < P.n_real; ++i) {
             Vec3 r = P.r.get(i);
@@ -200,6 +216,7 @@ TEST(ListGuard, OwnRadiiNeverMissAPairWithinTheirSupport) {
     }
     EXPECT_GT(kept, 5);
     EXPECT_GT(stale, 5);
+    EXPECT_GT(shorter, 30);  // the local radii are shorter than those to the largest h in most clouds
 }
 
 // Own radii: a small particle (h 0.06, R = 1.1 (0.06 + 0.11) = 0.187) and a large one (h 0.11), 0.19
@@ -228,4 +245,36 @@ TEST(ListGuard, OwnRadiusPairClosingWithinTheSupportIsStale) {
     common.reset(P, {}, reach);
     P.r.x[1] = 0.179;
     EXPECT_FALSE(common.stale(P, {}, 0.22));
+}
+
+// Local radii: one large h (0.11, at x = 0.01) among h = 0.06 on a line, 0.05 apart, in cells of the
+// reach 1.1 * 0.22. Within two cells of it a real lists to (h + 0.11)(1.1); beyond, to (h + 0.06)(1.1):
+// the grown h lengthens only the lists near it.
+TEST(ListGuard, LocalRadiiFollowTheLargestHNearby) {
+    Particles P;
+    P.resize(40);
+    P.n_real = 40;
+    P.h.assign(40, 0.06);
+    for (std::size_t i = 0; i < 40; ++i) P.r.set(i, Vec3(0.01 + 0.05 * static_cast<double>(i), 0.1, 0.1));
+    P.h[0] = 0.11;
+    const double reach = 1.1 * 0.22;
+    ListGuard guard;
+    guard.reset(P, {}, reach);
+    const std::vector<double> own = guard.local_radii(P, 0.1);
+    EXPECT_DOUBLE_EQ(own[0], reach);
+    EXPECT_DOUBLE_EQ(own[1], 1.1 * (0.06 + 0.11));   // the same cell
+    EXPECT_DOUBLE_EQ(own[14], 1.1 * (0.06 + 0.11));  // x = 0.71: cell 2, two cells away
+    EXPECT_DOUBLE_EQ(own[15], 1.1 * (0.06 + 0.06));  // x = 0.76: cell 3
+    EXPECT_DOUBLE_EQ(own[39], 1.1 * (0.06 + 0.06));
+    guard.use_radii(own);
+    EXPECT_FALSE(guard.stale(P, {}, 0.22));
+    // h grows in cell 2: its neighbours in cell 3 list to 0.132 and keep a margin of 0.132 - 0.06 = 0.072
+    // for the h of the other end, so 0.07 keeps the lists and 0.075 does not.
+    P.h[14] = 0.07;
+    EXPECT_FALSE(guard.stale(P, {}, 0.22));
+    P.h[14] = 0.075;
+    EXPECT_TRUE(guard.stale(P, {}, 0.22));
+    // Far from the large h the same growth is judged against the same small radii: stale too.
+    P.h[14] = 0.06, P.h[30] = 0.075;
+    EXPECT_TRUE(guard.stale(P, {}, 0.22));
 }
