@@ -37,23 +37,25 @@ void CellGrid::build(std::span<const double> x, std::span<const double> y, std::
         keys_[i] = key(cell_coord(x[i], inv), cell_coord(y[i], inv), cell_coord(z[i], inv));
 
     order_.resize(n);
-    std::iota(order_.begin(), order_.end(), 0u);
-    // (key, index) is a total order, so the two halves sorted side by side and merged give exactly the
-    // serial sort.
-    auto before = [&](std::uint32_t a, std::uint32_t b) {
-        return keys_[a] != keys_[b] ? keys_[a] < keys_[b] : a < b;
-    };
-    const auto mid = order_.begin() + static_cast<std::ptrdiff_t>(n / 2);
+    if (!count_sort()) {
+        std::iota(order_.begin(), order_.end(), 0u);
+        // (key, index) is a total order, so the two halves sorted side by side and merged give exactly the
+        // serial sort.
+        auto before = [&](std::uint32_t a, std::uint32_t b) {
+            return keys_[a] != keys_[b] ? keys_[a] < keys_[b] : a < b;
+        };
+        const auto mid = order_.begin() + static_cast<std::ptrdiff_t>(n / 2);
 #pragma omp parallel sections
-    {
+        {
 #pragma omp section
-        std::sort(order_.begin(), mid, before);
+            std::sort(order_.begin(), mid, before);
 #pragma omp section
-        std::sort(mid, order_.end(), before);
+            std::sort(mid, order_.end(), before);
+        }
+        merged_.resize(n);
+        std::merge(order_.begin(), mid, mid, order_.end(), merged_.begin(), before);
+        order_.swap(merged_);
     }
-    merged_.resize(n);
-    std::merge(order_.begin(), mid, mid, order_.end(), merged_.begin(), before);
-    order_.swap(merged_);
     sorted_keys_.resize(n);
     slot_of_.resize(n), sx_.resize(n), sy_.resize(n), sz_.resize(n);
 #pragma omp parallel for schedule(static)
@@ -92,6 +94,32 @@ void CellGrid::build(std::span<const double> x, std::span<const double> y, std::
                                       static_cast<std::uint32_t>(hi - sorted_keys_.begin())};
             }
     }
+}
+
+bool CellGrid::count_sort() {
+    // While the points are compact (the body before it breaks up, when the lists are rebuilt most), a
+    // counting sort over the box of their cells: the box's cells numbered in key order (x fastest) and the
+    // points placed in index order, so it gives the (key, index) order of the sort, in O(n + cells).
+    const std::size_t n = keys_.size();
+    if (n == 0) return false;
+    constexpr std::uint64_t mask = (std::uint64_t{1} << 21) - 1;
+    std::uint64_t lo[3] = {mask, mask, mask}, hi[3] = {0, 0, 0};
+    for (const std::uint64_t k : keys_) {
+        const std::uint64_t c[3] = {k & mask, (k >> 21) & mask, k >> 42};
+        for (int a = 0; a < 3; ++a) lo[a] = std::min(lo[a], c[a]), hi[a] = std::max(hi[a], c[a]);
+    }
+    const std::uint64_t nx = hi[0] - lo[0] + 1, ny = hi[1] - lo[1] + 1, nz = hi[2] - lo[2] + 1;
+    if (static_cast<double>(nx) * static_cast<double>(ny) * static_cast<double>(nz) >
+        4.0 * static_cast<double>(n) + 4096.0)
+        return false;  // spread out: the sort's n log n is less than the box
+    const auto cell = [&](std::uint64_t k) {
+        return (((k >> 42) - lo[2]) * ny + (((k >> 21) & mask) - lo[1])) * nx + ((k & mask) - lo[0]);
+    };
+    std::vector<std::uint32_t> start(nx * ny * nz + 1, 0);
+    for (const std::uint64_t k : keys_) ++start[cell(k) + 1];
+    std::partial_sum(start.begin(), start.end(), start.begin());
+    for (std::size_t i = 0; i < n; ++i) order_[start[cell(keys_[i])]++] = static_cast<std::uint32_t>(i);
+    return true;
 }
 
 std::uint32_t CellGrid::append_within(std::uint32_t i, double r2max, std::uint32_t* out, Isa isa) const {

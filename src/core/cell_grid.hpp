@@ -72,6 +72,9 @@ public:
 
 private:
     static std::uint64_t key(std::int64_t ix, std::int64_t iy, std::int64_t iz);
+    /// order_ by a counting sort over the box of the points' cells, where that box is small; false
+    /// (order_ untouched) where it is not.
+    bool count_sort();
 
     double cell_ = 1.0;
     std::vector<std::uint64_t> keys_;         // key of point i

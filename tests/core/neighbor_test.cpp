@@ -98,3 +98,32 @@ TEST(NeighborList, SameListsInTheSameOrderAtEveryInstructionSetLevel) {
         EXPECT_EQ(nl.index, ref.index) << isa_name(isa);
     }
 }
+
+// The grid orders a compact cloud by a counting sort over the box of its cells and a spread one by a
+// comparison sort. Both give the (cell key, index) order: one far particle, added last, switches the
+// build to the comparison sort and must leave every other list, order included, as it was.
+TEST(NeighborList, CountingAndComparisonSortsGiveTheSameLists) {
+    std::mt19937_64 rng(23);
+    std::uniform_real_distribution<double> u(-1.0, 1.0);
+    const std::size_t n = 3000;
+    Particles compact, spread;
+    compact.resize(n), spread.resize(n + 1);
+    compact.n_real = n, spread.n_real = n + 1;
+    for (std::size_t i = 0; i < n; ++i) {
+        const Vec3 r(u(rng), u(rng), u(rng));
+        compact.r.set(i, r), spread.r.set(i, r);
+    }
+    spread.r.set(n, Vec3(4e3, -3e3, 5e3));
+    const double radius = 0.2;
+    CellGrid gc, gs;
+    gc.build(compact.r.x, compact.r.y, compact.r.z, radius);
+    gs.build(spread.r.x, spread.r.y, spread.r.z, radius);
+    NeighborList lc, ls;
+    lc.build(compact, gc, radius);
+    ls.build(spread, gs, radius);
+    ASSERT_EQ(ls.count(n), 0u);
+    for (std::size_t i = 0; i < n; ++i)
+        ASSERT_TRUE(std::equal(lc.index.begin() + lc.offset[i], lc.index.begin() + lc.offset[i + 1],
+                               ls.index.begin() + ls.offset[i], ls.index.begin() + ls.offset[i + 1]))
+            << "particle " << i;
+}
