@@ -115,6 +115,7 @@ bool CellGrid::count_sort() {
     const auto cell = [&](std::uint64_t k) {
         return (((k >> 42) - lo[2]) * ny + (((k >> 21) & mask) - lo[1])) * nx + ((k & mask) - lo[0]);
     };
+    // A temporary, unlike the sort's merge buffer: kept, it would hold up to 16 B a particle between builds.
     std::vector<std::uint32_t> start(nx * ny * nz + 1, 0);
     for (const std::uint64_t k : keys_) ++start[cell(k) + 1];
     std::partial_sum(start.begin(), start.end(), start.begin());

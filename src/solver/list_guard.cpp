@@ -21,12 +21,6 @@ std::uint64_t pack(std::int64_t x, std::int64_t y, std::int64_t z) {
 }
 }  // namespace
 
-void ListGuard::reset(const Particles& P, const std::vector<SymmetryPlane>& planes, double reach,
-                      std::span<const double> own) {
-    reset(P, planes, reach);
-    use_radii(own);
-}
-
 void ListGuard::use_radii(std::span<const double> own) {
     own_.assign(own.begin(), own.end());
     slack_.resize(mx_.size());

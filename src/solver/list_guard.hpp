@@ -36,16 +36,13 @@ public:
     /// Records the build state: positions of reals, the cell of every point (reals and ghosts), the
     /// neighbouring cells up to two apart, and which planes each real had a ghost for.
     void reset(const Particles& P, const std::vector<SymmetryPlane>& planes, double reach);
-    /// The same for lists built to a radius of each real's own (own[i] <= reach, the cell size), with
-    /// the pair support h_i + h_j of variable h.
-    void reset(const Particles& P, const std::vector<SymmetryPlane>& planes, double reach,
-               std::span<const double> own);
     /// After reset(P, planes, reach): each real's list radius min(reach, (h_i + H_c)(1 + skin)), H_c the
     /// largest h of the points in its cell and the cells up to two apart. Build the lists to these and
     /// hand them to use_radii: the guard is then valid at the build with a margin of skin (h_i + H_c).
     std::vector<double> local_radii(const Particles& P, double skin) const;
-    /// The lists were built to the radii `own` (variable h): stale() tests each pair of cells against
-    /// the larger h(t) of the two.
+    /// After reset(P, planes, reach): the lists were built to a radius of each real's own (own[i] <= reach,
+    /// the cell size), with the pair support h_i + h_j of variable h; stale() tests each pair of cells
+    /// against the larger h(t) of the two.
     void use_radii(std::span<const double> own);
 
     /// True once some pair may have come within `support` without being listed; with radii of the reals'

@@ -234,7 +234,8 @@ TEST(ListGuard, OwnRadiusPairClosingWithinTheSupportIsStale) {
     Built b;
     b.grid.build(P.r.x, P.r.y, P.r.z, reach);
     b.nl.build(P, b.grid, own);
-    b.guard.reset(P, {}, reach, own);
+    b.guard.reset(P, {}, reach);
+    b.guard.use_radii(own);
     ASSERT_EQ(b.nl.count(0), 0u);
     ASSERT_EQ(b.nl.count(1), 1u);
     EXPECT_FALSE(b.guard.stale(P, {}, 0.22));
