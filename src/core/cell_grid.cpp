@@ -29,7 +29,7 @@ std::uint64_t CellGrid::key(std::int64_t ix, std::int64_t iy, std::int64_t iz) {
 void CellGrid::build(std::span<const double> x, std::span<const double> y, std::span<const double> z,
                      double cell) {
     cell_ = cell;
-    const double inv = 1.0 / cell;
+    const double inv = inv_cell_ = 1.0 / cell;
     const std::size_t n = x.size();
     keys_.resize(n);
 #pragma omp parallel for schedule(static)
@@ -76,7 +76,7 @@ void CellGrid::build(std::span<const double> x, std::span<const double> y, std::
     cell_start_.push_back(static_cast<std::uint32_t>(n));
 
     const std::size_t nc = cell_start_.size() - 1;
-    ranges_.resize(9 * nc);
+    columns_.resize(9 * nc);
     constexpr std::uint64_t mask = (std::uint64_t{1} << 21) - 1;
 #pragma omp parallel for schedule(static)
     for (std::size_t c = 0; c < nc; ++c) {
@@ -84,16 +84,57 @@ void CellGrid::build(std::span<const double> x, std::span<const double> y, std::
         const std::int64_t ix = static_cast<std::int64_t>(k0 & mask) - kOffset;
         const std::int64_t iy = static_cast<std::int64_t>((k0 >> 21) & mask) - kOffset;
         const std::int64_t iz = static_cast<std::int64_t>(k0 >> 42) - kOffset;
+        const auto first = sorted_keys_.begin();
+        const auto slot = [&](auto it) { return static_cast<std::uint32_t>(it - first); };
         int k = 0;
         for (int dz = -1; dz <= 1; ++dz)
             for (int dy = -1; dy <= 1; ++dy, ++k) {
-                const auto lo =
-                    std::lower_bound(sorted_keys_.begin(), sorted_keys_.end(), key(ix - 1, iy + dy, iz + dz));
+                const auto lo = std::lower_bound(first, sorted_keys_.end(), key(ix - 1, iy + dy, iz + dz));
                 const auto hi = std::upper_bound(lo, sorted_keys_.end(), key(ix + 1, iy + dy, iz + dz));
-                ranges_[9 * c + k] = {static_cast<std::uint32_t>(lo - sorted_keys_.begin()),
-                                      static_cast<std::uint32_t>(hi - sorted_keys_.begin())};
+                const auto mid_lo = std::lower_bound(lo, hi, key(ix, iy + dy, iz + dz));
+                const auto mid_hi = std::lower_bound(mid_lo, hi, key(ix + 1, iy + dy, iz + dz));
+                columns_[9 * c + k] = {slot(lo), slot(mid_lo), slot(mid_hi), slot(hi)};
             }
     }
+}
+
+std::uint32_t CellGrid::reach_ranges(std::uint32_t i, double r2max, Range near[9]) const {
+    const std::uint32_t si = slot_of_[i];
+    const Column* col = columns_.data() + 9 * cell_of_[i];
+    // Point i's distances to the faces of its cell, in cells: the lower face below (gap[a][0]) and the
+    // upper above (gap[a][1]). The keys binned it by floor(x / cell); a clamped far point, or one that
+    // rounding put just outside, gets no gap on that axis, so its cells are all scanned.
+    constexpr std::uint64_t mask = (std::uint64_t{1} << 21) - 1;
+    const std::uint64_t k = keys_[i];
+    const std::int64_t ic[3] = {static_cast<std::int64_t>(k & mask) - kOffset,
+                                static_cast<std::int64_t>((k >> 21) & mask) - kOffset,
+                                static_cast<std::int64_t>(k >> 42) - kOffset};
+    const double xs[3] = {sx_[si], sy_[si], sz_[si]};
+    double gap2[3][3];  // [axis][offset + 1]: the squared gap to the cells at offset -1, 0, +1
+    for (int a = 0; a < 3; ++a) {
+        const double u = xs[a] * inv_cell_ - static_cast<double>(ic[a]);
+        // A margin of 1e-6 cells on each gap covers the rounding of the binning (~1e-16 |x| / cell).
+        const bool inside = u >= 0.0 && u <= 1.0;
+        const double below = inside ? std::max(u - 1e-6, 0.0) : 0.0;
+        const double above = inside ? std::max(1.0 - u - 1e-6, 0.0) : 0.0;
+        gap2[a][0] = below * below, gap2[a][1] = 0.0, gap2[a][2] = above * above;
+    }
+    // A cell is cut where the squared gap, in m^2, is at r2max or beyond, with a relative margin far above
+    // the rounding of the distance test (d2 < r2max keeps a point). An infinite r2max cuts nothing (and a NaN
+    // one, which keeps no point, cuts all).
+    const double limit = r2max * (1.0 + 1e-9) * (inv_cell_ * inv_cell_);
+    int n = 0;
+    for (int dz = 0; dz < 3; ++dz)
+        for (int dy = 0; dy < 3; ++dy, ++n) {
+            const Column& c = col[n];
+            const double yz = gap2[1][dy] + gap2[2][dz];
+            if (!(yz < limit)) {
+                near[n] = {c.lo, c.lo};
+                continue;
+            }
+            near[n] = {yz + gap2[0][0] < limit ? c.lo : c.mid_lo, yz + gap2[0][2] < limit ? c.hi : c.mid_hi};
+        }
+    return si;
 }
 
 bool CellGrid::count_sort() {
@@ -134,7 +175,7 @@ std::uint32_t CellGrid::append_within(std::uint32_t i, double r2max, std::uint32
 
 std::size_t CellGrid::heap_bytes() const {
     return fragsph::heap_bytes(keys_, order_, merged_, sorted_keys_, cell_start_, cell_of_, slot_of_, sx_,
-                               sy_, sz_, ranges_);
+                               sy_, sz_, columns_);
 }
 
 }  // namespace fragsph

@@ -6,6 +6,7 @@
 
 #include <cstdint>
 #include <span>
+#include <utility>
 #include <vector>
 
 #include "core/isa.hpp"
@@ -22,7 +23,7 @@ public:
     std::uint32_t candidate_count(std::uint32_t i) const {
         std::uint32_t total = 0;
         for (int k = 0; k < 9; ++k)
-            total += ranges_[9 * cell_of_[i] + k].second - ranges_[9 * cell_of_[i] + k].first;
+            total += columns_[9 * cell_of_[i] + k].hi - columns_[9 * cell_of_[i] + k].lo;
         return total;
     }
 
@@ -30,20 +31,19 @@ public:
     /// (x_i - x_j)^2 + (y_i - y_j)^2 + (z_i - z_j)^2 < r2max, and returns their number; out must have room
     /// for candidate_count(i). It reads the coordinates the grid keeps in cell order, so the candidates are
     /// scanned contiguously, and appends without a branch: about one candidate in seven is kept, in an
-    /// unpredictable pattern, so a branch would mispredict often.
+    /// unpredictable pattern, so a branch would mispredict often. The order is that of (cell key, index).
     std::uint32_t append_within(std::uint32_t i, double r2max, std::uint32_t* out) const {
-        const std::uint32_t c = cell_of_[i];
-        const double xi = sx_[slot_of_[i]], yi = sy_[slot_of_[i]], zi = sz_[slot_of_[i]];
+        Range near[9];
+        const std::uint32_t si = reach_ranges(i, r2max, near);
+        const double xi = sx_[si], yi = sy_[si], zi = sz_[si];
         std::uint32_t m = 0;
-        for (int k = 0; k < 9; ++k) {
-            const auto [lo, hi] = ranges_[9 * c + k];
+        for (const auto& [lo, hi] : near)
             for (std::uint32_t s = lo; s < hi; ++s) {
                 const double dx = xi - sx_[s], dy = yi - sy_[s], dz = zi - sz_[s];
                 const std::uint32_t j = order_[s];
                 out[m] = j;
                 m += (dx * dx + dy * dy + dz * dz < r2max) & (j != i) ? 1u : 0u;
             }
-        }
         return m;
     }
 
@@ -71,12 +71,24 @@ public:
     std::size_t heap_bytes() const;
 
 private:
+    using Range = std::pair<std::uint32_t, std::uint32_t>;
+    /// One (y, z) column of three x-cells around a cell: the slots of cell ix - 1 are [lo, mid_lo), of ix
+    /// [mid_lo, mid_hi), of ix + 1 [mid_hi, hi) (empty where the cell holds no point).
+    struct Column {
+        std::uint32_t lo, mid_lo, mid_hi, hi;
+    };
+    /// The slot ranges of the 9 columns around point i's cell, each cut to the x-cells that may hold a point
+    /// within sqrt(r2max) of i (empty where none can): a cell whose box lies at r2max or beyond is not
+    /// scanned. Of the 27 cells, ~20.6 meet a sphere as large as a cell, fewer a smaller one. Only cells
+    /// that can hold no kept point are cut, so the list is the same in the same order. Returns i's slot.
+    std::uint32_t reach_ranges(std::uint32_t i, double r2max, Range near[9]) const;
     static std::uint64_t key(std::int64_t ix, std::int64_t iy, std::int64_t iz);
     /// order_ by a counting sort over the box of the points' cells, where that box is small; false
     /// (order_ untouched) where it is not.
     bool count_sort();
 
     double cell_ = 1.0;
+    double inv_cell_ = 1.0;                   // 1 / cell_, as the keys were computed with it
     std::vector<std::uint64_t> keys_;         // key of point i
     std::vector<std::uint32_t> order_;        // points sorted by (key, index)
     std::vector<std::uint32_t> merged_;       // the merge buffer of the sort, kept between builds
@@ -85,7 +97,7 @@ private:
     std::vector<std::uint32_t> cell_of_;      // distinct-cell index of point i
     std::vector<std::uint32_t> slot_of_;      // position of point i in order_
     std::vector<double> sx_, sy_, sz_;        // coordinates in order_ (contiguous candidate scans)
-    std::vector<std::pair<std::uint32_t, std::uint32_t>> ranges_;  // 9 column ranges per cell
+    std::vector<Column> columns_;             // 9 columns per cell, (dz, dy) in key order
 };
 
 }  // namespace fragsph

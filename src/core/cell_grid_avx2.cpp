@@ -11,14 +11,14 @@
 namespace fragsph {
 
 std::uint32_t CellGrid::append_within_v3(std::uint32_t i, double r2max, std::uint32_t* out) const {
-    const std::uint32_t c = cell_of_[i], si = slot_of_[i];
+    Range near[9];
+    const std::uint32_t si = reach_ranges(i, r2max, near);
     const double xs = sx_[si], ys = sy_[si], zs = sz_[si];
     const __m256d xi = _mm256_set1_pd(xs), yi = _mm256_set1_pd(ys), zi = _mm256_set1_pd(zs);
     const __m256d r2 = _mm256_set1_pd(r2max);
     const __m128i self = _mm_set1_epi32(static_cast<int>(i));
     std::uint32_t m = 0;
-    for (int k = 0; k < 9; ++k) {
-        const auto [lo, hi] = ranges_[9 * c + k];
+    for (const auto& [lo, hi] : near) {
         std::uint32_t s = lo;
         for (; s + 4 <= hi; s += 4) {
             const __m256d dx = _mm256_sub_pd(xi, _mm256_loadu_pd(sx_.data() + s));

@@ -12,13 +12,13 @@
 namespace fragsph {
 
 std::uint32_t CellGrid::append_within_v4(std::uint32_t i, double r2max, std::uint32_t* out) const {
-    const std::uint32_t c = cell_of_[i], si = slot_of_[i];
+    Range near[9];
+    const std::uint32_t si = reach_ranges(i, r2max, near);
     const __m512d xi = _mm512_set1_pd(sx_[si]), yi = _mm512_set1_pd(sy_[si]), zi = _mm512_set1_pd(sz_[si]);
     const __m512d r2 = _mm512_set1_pd(r2max);
     const __m256i self = _mm256_set1_epi32(static_cast<int>(i));
     std::uint32_t m = 0;
-    for (int k = 0; k < 9; ++k) {
-        const auto [lo, hi] = ranges_[9 * c + k];
+    for (const auto& [lo, hi] : near) {
         for (std::uint32_t s = lo; s < hi; s += 8) {
             // The last group of a range loads only what is left (masked lanes are never read).
             const __mmask8 live = hi - s >= 8 ? 0xFF : static_cast<__mmask8>((1u << (hi - s)) - 1u);

@@ -4,7 +4,8 @@
 
 #include <omp.h>
 #include <algorithm>
-
+#include <array>
+#include <cmath>
 #include <random>
 
 #include "core/cell_grid.hpp"
@@ -126,4 +127,70 @@ TEST(NeighborList, CountingAndComparisonSortsGiveTheSameLists) {
         ASSERT_TRUE(std::equal(lc.index.begin() + lc.offset[i], lc.index.begin() + lc.offset[i + 1],
                                ls.index.begin() + ls.offset[i], ls.index.begin() + ls.offset[i + 1]))
             << "particle " << i;
+}
+
+namespace {
+/// The reference order of a list: brute force over all points, kept by the scan's test d2 < r2, ordered by
+/// (cell key, index) with the grid's binning floor(x / cell) (z slowest, x fastest).
+std::vector<std::uint32_t> brute_force_in_key_order(const Particles& P, std::size_t i, double r2,
+                                                    double cell) {
+    const double inv = 1.0 / cell;
+    const auto cell_of = [&](std::size_t j) {
+        return std::array<double, 3>{std::floor(P.r.z[j] * inv), std::floor(P.r.y[j] * inv),
+                                     std::floor(P.r.x[j] * inv)};
+    };
+    std::vector<std::uint32_t> near;
+    for (std::size_t j = 0; j < P.size(); ++j) {
+        const double dx = P.r.x[i] - P.r.x[j], dy = P.r.y[i] - P.r.y[j], dz = P.r.z[i] - P.r.z[j];
+        if (j != i && dx * dx + dy * dy + dz * dz < r2) near.push_back(static_cast<std::uint32_t>(j));
+    }
+    std::stable_sort(near.begin(), near.end(),
+                     [&](std::uint32_t a, std::uint32_t b) { return cell_of(a) < cell_of(b); });
+    return near;
+}
+}  // namespace
+
+// The scan skips the cells whose box lies at the radius or beyond (~6 of the 27 for a radius of one cell,
+// more for a smaller one). It must still give every point within the radius, in (cell key, index) order,
+// at every level: on a lattice whose points lie on the cells' faces and at exactly the radius from one
+// another, with radii of one cell and with each point's own smaller radius.
+TEST(NeighborList, SkippedCellsLoseNoNeighbourAndKeepTheOrder) {
+    std::mt19937_64 rng(29);
+    std::uniform_real_distribution<double> u(-1.0, 1.0), frac(0.2, 1.0);
+    Particles P;
+    const int side = 9;
+    const double cell = 0.25, pitch = 0.125;  // two lattice steps a cell: points on the faces
+    for (int a = 0; a < side; ++a)
+        for (int b = 0; b < side; ++b)
+            for (int c = 0; c < side; ++c) {
+                P.resize(P.size() + 1);
+                P.r.set(P.size() - 1, Vec3(pitch * a, pitch * b, pitch * c));
+            }
+    const std::size_t lattice = P.size();
+    P.resize(lattice + 700);
+    for (std::size_t i = lattice; i < P.size(); ++i) P.r.set(i, Vec3(3.0 + u(rng), u(rng), u(rng)));  // apart
+    P.r.set(P.size() - 1, Vec3(3e6, 0.1, -0.2));  // beyond the grid's clamp: scanned in full
+    P.n_real = P.size();
+    CellGrid g;
+    g.build(P.r.x, P.r.y, P.r.z, cell);
+    std::vector<double> own(P.size());
+    for (double& r : own) r = cell * frac(rng);
+    for (Isa isa : supported_isas()) {
+        NeighborList common, each;
+        common.build(P, g, cell, isa);
+        each.build(P, g, own, isa);
+        for (std::size_t i = 0; i < P.n_real; ++i) {
+            const std::vector<std::uint32_t> got_common(common.index.begin() + common.offset[i],
+                                                        common.index.begin() + common.offset[i + 1]),
+                got_each(each.index.begin() + each.offset[i], each.index.begin() + each.offset[i + 1]);
+            ASSERT_EQ(got_common, brute_force_in_key_order(P, i, cell * cell, cell))
+                << isa_name(isa) << " " << i;
+            ASSERT_EQ(got_each, brute_force_in_key_order(P, i, own[i] * own[i], cell))
+                << isa_name(isa) << " " << i;
+        }
+    }
+    NeighborList ref;
+    ref.build(P, g, cell, Isa::Baseline);
+    EXPECT_EQ(ref.count(0),
+              7u);  // a lattice corner: 3 at one pitch, 3 at sqrt 2, 1 at sqrt 3 (2 pitches = cell excluded)
 }
