@@ -101,9 +101,9 @@ void CellGrid::build(std::span<const double> x, std::span<const double> y, std::
 std::uint32_t CellGrid::reach_ranges(std::uint32_t i, double r2max, Range near[9]) const {
     const std::uint32_t si = slot_of_[i];
     const Column* col = columns_.data() + 9 * cell_of_[i];
-    // Point i's distances to the faces of its cell, in cells: the lower face below (gap[a][0]) and the
-    // upper above (gap[a][1]). The keys binned it by floor(x / cell); a clamped far point, or one that
-    // rounding put just outside, gets no gap on that axis, so its cells are all scanned.
+    // Point i's distances to the faces of its cell, in cells, squared: to the lower face (gap2[a][0]) and
+    // to the upper (gap2[a][2]). The keys binned it by floor(x / cell); a point clamped into the grid's
+    // range lies outside its cell's box and gets no gap on that axis, so its cells there are all scanned.
     constexpr std::uint64_t mask = (std::uint64_t{1} << 21) - 1;
     const std::uint64_t k = keys_[i];
     const std::int64_t ic[3] = {static_cast<std::int64_t>(k & mask) - kOffset,
