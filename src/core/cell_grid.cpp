@@ -5,6 +5,7 @@
 #include "core/heap_bytes.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <numeric>
 
@@ -12,6 +13,7 @@ namespace fragsph {
 
 namespace {
 constexpr std::int64_t kOffset = std::int64_t{1} << 20;  // 21 bits per axis, cells in [-2^20, 2^20)
+constexpr std::uint64_t kAxisMask = (std::uint64_t{1} << 21) - 1;
 
 std::int64_t cell_coord(double x, double inv_cell) {
     const double c = std::floor(x * inv_cell);
@@ -24,6 +26,12 @@ std::uint64_t CellGrid::key(std::int64_t ix, std::int64_t iy, std::int64_t iz) {
     // x is the fastest-varying part so cells (ix-1..ix+1, iy, iz) are adjacent in key order.
     return (static_cast<std::uint64_t>(iz + kOffset) << 42) |
            (static_cast<std::uint64_t>(iy + kOffset) << 21) | static_cast<std::uint64_t>(ix + kOffset);
+}
+
+std::array<std::int64_t, 3> CellGrid::coords(std::uint64_t k) {
+    return {static_cast<std::int64_t>(k & kAxisMask) - kOffset,
+            static_cast<std::int64_t>((k >> 21) & kAxisMask) - kOffset,
+            static_cast<std::int64_t>(k >> 42) - kOffset};
 }
 
 void CellGrid::build(std::span<const double> x, std::span<const double> y, std::span<const double> z,
@@ -77,13 +85,9 @@ void CellGrid::build(std::span<const double> x, std::span<const double> y, std::
 
     const std::size_t nc = cell_start_.size() - 1;
     columns_.resize(9 * nc);
-    constexpr std::uint64_t mask = (std::uint64_t{1} << 21) - 1;
 #pragma omp parallel for schedule(static)
     for (std::size_t c = 0; c < nc; ++c) {
-        const std::uint64_t k0 = sorted_keys_[cell_start_[c]];
-        const std::int64_t ix = static_cast<std::int64_t>(k0 & mask) - kOffset;
-        const std::int64_t iy = static_cast<std::int64_t>((k0 >> 21) & mask) - kOffset;
-        const std::int64_t iz = static_cast<std::int64_t>(k0 >> 42) - kOffset;
+        const auto [ix, iy, iz] = coords(sorted_keys_[cell_start_[c]]);
         const auto first = sorted_keys_.begin();
         const auto slot = [&](auto it) { return static_cast<std::uint32_t>(it - first); };
         int k = 0;
@@ -104,11 +108,7 @@ std::uint32_t CellGrid::reach_ranges(std::uint32_t i, double r2max, Range near[9
     // Point i's distances to the faces of its cell, in cells, squared: to the lower face (gap2[a][0]) and
     // to the upper (gap2[a][2]). The keys binned it by floor(x / cell); a point clamped into the grid's
     // range lies outside its cell's box and gets no gap on that axis, so its cells there are all scanned.
-    constexpr std::uint64_t mask = (std::uint64_t{1} << 21) - 1;
-    const std::uint64_t k = keys_[i];
-    const std::int64_t ic[3] = {static_cast<std::int64_t>(k & mask) - kOffset,
-                                static_cast<std::int64_t>((k >> 21) & mask) - kOffset,
-                                static_cast<std::int64_t>(k >> 42) - kOffset};
+    const std::array<std::int64_t, 3> ic = coords(keys_[i]);
     const double xs[3] = {sx_[si], sy_[si], sz_[si]};
     double gap2[3][3];  // [axis][offset + 1]: the squared gap to the cells at offset -1, 0, +1
     for (int a = 0; a < 3; ++a) {
@@ -143,10 +143,9 @@ bool CellGrid::count_sort() {
     // points placed in index order, so it gives the (key, index) order of the sort, in O(n + cells).
     const std::size_t n = keys_.size();
     if (n == 0) return false;
-    constexpr std::uint64_t mask = (std::uint64_t{1} << 21) - 1;
-    std::uint64_t lo[3] = {mask, mask, mask}, hi[3] = {0, 0, 0};
+    std::uint64_t lo[3] = {kAxisMask, kAxisMask, kAxisMask}, hi[3] = {0, 0, 0};
     for (const std::uint64_t k : keys_) {
-        const std::uint64_t c[3] = {k & mask, (k >> 21) & mask, k >> 42};
+        const std::uint64_t c[3] = {k & kAxisMask, (k >> 21) & kAxisMask, k >> 42};
         for (int a = 0; a < 3; ++a) lo[a] = std::min(lo[a], c[a]), hi[a] = std::max(hi[a], c[a]);
     }
     const std::uint64_t nx = hi[0] - lo[0] + 1, ny = hi[1] - lo[1] + 1, nz = hi[2] - lo[2] + 1;
@@ -154,7 +153,8 @@ bool CellGrid::count_sort() {
         4.0 * static_cast<double>(n) + 4096.0)
         return false;  // spread out: the sort's n log n is less than the box
     const auto cell = [&](std::uint64_t k) {
-        return (((k >> 42) - lo[2]) * ny + (((k >> 21) & mask) - lo[1])) * nx + ((k & mask) - lo[0]);
+        return (((k >> 42) - lo[2]) * ny + (((k >> 21) & kAxisMask) - lo[1])) * nx +
+               ((k & kAxisMask) - lo[0]);
     };
     // A temporary, unlike the sort's merge buffer: kept, it would hold up to 16 B a particle between builds.
     std::vector<std::uint32_t> start(nx * ny * nz + 1, 0);

@@ -4,6 +4,7 @@
  *  (no dense grid), which matters once fragments fly far apart. */
 #pragma once
 
+#include <array>
 #include <cstdint>
 #include <span>
 #include <utility>
@@ -83,6 +84,8 @@ private:
     /// that can hold no kept point are cut, so the list is the same in the same order. Returns i's slot.
     std::uint32_t reach_ranges(std::uint32_t i, double r2max, Range near[9]) const;
     static std::uint64_t key(std::int64_t ix, std::int64_t iy, std::int64_t iz);
+    /// The cell (ix, iy, iz) of key k, as key() packed it.
+    static std::array<std::int64_t, 3> coords(std::uint64_t k);
     /// order_ by a counting sort over the box of the points' cells, where that box is small; false
     /// (order_ untouched) where it is not.
     bool count_sort();
