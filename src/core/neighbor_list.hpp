@@ -30,13 +30,23 @@ struct NeighborList {
 
     std::size_t count(std::size_t i) const { return offset[i + 1] - offset[i]; }
     double mean_count() const;
-    /// Heap bytes of the lists and of the other threads' build buffers.
+    /// Heap bytes of the lists, counting the most entries `index` has held during a build (its threads'
+    /// regions with their room to grow).
     std::size_t heap_bytes() const;
 
 private:
     /// own: radius of each real, or empty for `radius` for all.
     void build(const Particles& P, const CellGrid& grid, double radius, const double* own, Isa isa);
-    std::vector<std::vector<std::uint32_t>> scratch_;  // lists of threads 1.. in the last build
+    /// Moves each thread's block from its region to its place after the prefix sum (see the build).
+    void close_gaps();
+
+    std::vector<std::size_t> start_;  // thread t's region in `index` during a build, from start_[t] on
+    std::vector<std::size_t> in_;     // entries thread t wrote in its region
+    std::vector<std::size_t> used_;   // entries of thread t's block (region and overflow), last build
+    std::vector<std::size_t> first_;  // the first real of thread t's block
+    std::vector<std::vector<std::uint32_t>> overflow_;  // what outgrew a region; freed after the build
+    std::size_t touched_ = 0;  // the most entries `index` has held (its resident part)
+    bool learn_ = false;       // this build counts the blocks first (a new team)
 };
 
 }  // namespace fragsph

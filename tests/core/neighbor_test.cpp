@@ -13,6 +13,19 @@
 
 using namespace fragsph;
 
+namespace {
+/// n points uniform in [-1, 1]^3 drawn from seed, the first n_real of them reals (the rest act as ghosts).
+Particles random_cloud(std::size_t n, std::size_t n_real, std::uint64_t seed) {
+    std::mt19937_64 rng(seed);
+    std::uniform_real_distribution<double> u(-1.0, 1.0);
+    Particles P;
+    P.resize(n);
+    P.n_real = n_real;
+    for (std::size_t i = 0; i < n; ++i) P.r.set(i, Vec3(u(rng), u(rng), u(rng)));
+    return P;
+}
+}  // namespace
+
 TEST(NeighborList, MatchesBruteForceIncludingFarParticles) {
     std::mt19937_64 rng(7);
     std::uniform_real_distribution<double> u(-1.0, 1.0);
@@ -41,12 +54,7 @@ TEST(NeighborList, MatchesBruteForceIncludingFarParticles) {
 // The grid sorts in two halves and the build scans in per-thread blocks: the lists (order included) must
 // not depend on the thread count, and a rebuild after the points moved must keep nothing of the last one.
 TEST(NeighborList, SameListsInTheSameOrderWhateverTheThreadCount) {
-    std::mt19937_64 rng(11);
-    std::uniform_real_distribution<double> u(-1.0, 1.0);
-    Particles P;
-    P.resize(1000);
-    P.n_real = 997;  // not a multiple of the thread counts below
-    for (std::size_t i = 0; i < P.size(); ++i) P.r.set(i, Vec3(u(rng), u(rng), u(rng)));
+    Particles P = random_cloud(1000, 997, 11);  // not a multiple of the thread counts below
     const double radius = 0.3;
     CellGrid g;
     g.build(P.r.x, P.r.y, P.r.z, radius);
@@ -75,15 +83,56 @@ TEST(NeighborList, SameListsInTheSameOrderWhateverTheThreadCount) {
     EXPECT_GT(fresh.mean_count(), one.mean_count());
 }
 
+// With several threads each lists its block into a region of `index` sized by its last build, spilling what
+// outgrows it, and the blocks are then moved into place, up or down. Rebuilding one list while the blocks
+// grow and shrink unevenly (the first third of the points pulled together, then spread, then the last third
+// pulled together) must give a fresh serial build's lists every time; and once the regions are learnt,
+// the lists on 1 or 3 threads must hold no more than their own entries and the regions' room (a sixteenth
+// and 1024 entries a thread), not a copy of the other threads' blocks (`heap_bytes` counts the most entries
+// `index` has held).
+TEST(NeighborList, ThreadRegionsThatOverflowOrShrinkGiveTheSerialLists) {
+    for (const int threads : {1, 3}) {
+        Particles P = random_cloud(3000, 2999, 5);
+        const double radius = 0.2;
+        CellGrid g;
+        NeighborList reused;
+        const auto check = [&](const char* what) {
+            omp_set_num_threads(threads);
+            g.build(P.r.x, P.r.y, P.r.z, radius);
+            reused.build(P, g, radius);
+            omp_set_num_threads(1);
+            NeighborList fresh;
+            fresh.build(P, g, radius);
+            EXPECT_EQ(reused.offset, fresh.offset) << what << ", " << threads << " threads";
+            EXPECT_EQ(reused.index, fresh.index) << what << ", " << threads << " threads";
+            return fresh.index.size();
+        };
+        const auto scale = [&](std::size_t from, std::size_t to, double f) {
+            for (std::size_t i = from; i < to; ++i) P.r.set(i, f * P.r.get(i));
+        };
+        check("first build");
+        scale(0, 1000, 0.6);  // block 0 outgrows its region: blocks 1 and 2 move up
+        check("first block denser");
+        scale(0, 1000, 1.0 / 0.6);
+        const std::size_t entries = check("first block as before");  // blocks 1 and 2 move down
+        scale(2000, 3000, 0.6);
+        check("last block denser");
+        scale(2000, 3000, 1.0 / 0.6);
+        EXPECT_EQ(check("last block as before"), entries);
+        omp_set_num_threads(threads);
+        NeighborList steady;
+        steady.build(P, g, radius), steady.build(P, g, radius);  // the first build learns the regions
+        omp_set_num_threads(1);
+        const std::size_t t = static_cast<std::size_t>(threads);
+        EXPECT_LE(steady.heap_bytes(), 4 * (P.n_real + 1) + 4 * (entries + entries / 16 + t * 1024) + t * 32)
+            << threads << " threads";
+    }
+}
+
 // The AVX-512 scan (eight candidates per test, a compress) must give the scalar scan's lists, order
 // included; column ranges of every length exercise its masked last group.
 TEST(NeighborList, SameListsInTheSameOrderAtEveryInstructionSetLevel) {
-    std::mt19937_64 rng(13);
-    std::uniform_real_distribution<double> u(-1.0, 1.0);
-    Particles P;
-    P.resize(1500);
-    P.n_real = 1400;
-    for (std::size_t i = 0; i < P.size(); ++i) P.r.set(i, Vec3(u(rng), u(rng), u(rng)));
+    Particles P = random_cloud(1500, 1400, 13);
     P.r.set(7, Vec3(40.0, 0.0, 0.0));  // alone in its cells: an empty list
     const double radius = 0.27;
     CellGrid g;
