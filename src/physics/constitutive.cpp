@@ -26,6 +26,8 @@ void update(Particles& P, const Material& mat, const Eos& eos, bool density_form
         const Mat3 sigma = to_mat(S) - p * Mat3::Identity();
         if (density_form)
             P.T.set(i, sigma * (1.0 / (rho * rho)));
+        else if (P.corr.c[0].empty())
+            P.T.set(i, sigma);  // C = I (Particles::keeps_corr)
         else
             P.T.set(i, sigma * P.corr.get(i));
 

@@ -10,8 +10,8 @@
 namespace fragsph {
 
 /// Fills p, cs, T, drho, dS and de (stress power only) of the real particles from rho, e, S, failed, corr
-/// and L. T = sigma C for the volume form of the momentum equation, sigma / rho^2 for the density form
-/// (SphParams::density_form).
+/// and L. T = sigma C for the volume form of the momentum equation (sigma where corr is not stored:
+/// Particles::keeps_corr), sigma / rho^2 for the density form (SphParams::density_form).
 void constitutive_pass(Particles& P, const Material& mat, bool density_form = false);
 
 /// Pressure [Pa] of a particle by the material's EOS, clamped at zero for a failed particle.

@@ -202,7 +202,7 @@ template <bool Contact, KernelKind K, int Level, bool VarH, bool Single, bool Co
         if (fill > sp.min_fill && B.determinant() > sp.min_isotropy * fill * fill * fill)
             C = B.inverse().transpose();
     }
-    P.corr.set(i, C);
+    if (Corr || !P.corr.c[0].empty()) P.corr.set(i, C);  // without the correction C = I is not stored
     if (sp.density_form)
         P.L.set(i, A * (1.0 / P.rho[i]));  // sum_j (m_j / rho_i) ...: C = I in this form
     else if constexpr (Corr)

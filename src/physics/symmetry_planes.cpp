@@ -10,7 +10,6 @@ namespace {
 void copy_ghost_state(Particles& P, std::size_t g, std::size_t s, unsigned flip) {
     P.mass[g] = P.mass[s];
     P.rho[g] = P.rho[s];
-    P.e[g] = P.e[s];
     if (!P.h.empty()) P.h[g] = P.h[s];
     P.v.x[g] = flip_sign(flip, 0) * P.v.x[s];
     P.v.y[g] = flip_sign(flip, 1) * P.v.y[s];
@@ -33,7 +32,7 @@ void build_ghosts(Particles& P, const std::vector<SymmetryPlane>& planes, double
     };
     for (std::size_t i = 0; i < n; ++i) count += (std::size_t{1} << near_planes(i)) - 1;
 
-    P.resize(n + count);
+    P.resize_with_ghosts(count);
     P.ghost_src.resize(count);
     P.ghost_flip.resize(count);
     P.ghost_contact.resize(count);
@@ -92,7 +91,6 @@ void sync_ghosts(Particles& P, bool velocity_gradient) {
             if (velocity_gradient) P.L.c[c][g] = sign * P.L.c[c][s];  // dv_a/dx_b flips as s_a s_b
         }
         P.cs[g] = P.cs[s];
-        P.p[g] = P.p[s];
         P.failed[g] = P.failed[s];
     });
 }
@@ -146,7 +144,7 @@ void reflect(Particles& P, std::size_t i, int a, double position) {
     }
     for (int c = 0; c < 9; ++c) {
         const double sign = mirror_sign(flip, c / 3, c % 3);
-        P.corr.c[c][i] *= sign;
+        if (!P.corr.c[c].empty()) P.corr.c[c][i] *= sign;
         P.L.c[c][i] *= sign;
         P.T.c[c][i] *= sign;
     }

@@ -29,15 +29,16 @@ struct SymmetryPlane {
 void update_plane_contact(Particles& P, const std::vector<SymmetryPlane>& planes, double reach, double dp);
 
 /// Rebuilds the ghosts of P (indices >= n_real) for particles within `reach` [m] of the planes, copying
-/// position, velocity, mass and density (mirrored). Deterministic: ghosts appear in source order.
+/// position, velocity, mass, density and h (mirrored). Deterministic: ghosts appear in source order. The
+/// ghosts have only the fields the passes read of a neighbour (Particles::resize_with_ghosts).
 void build_ghosts(Particles& P, const std::vector<SymmetryPlane>& planes, double reach);
 
-/// Moves the existing ghosts with their sources (position, velocity, mass, density, energy), keeping the
+/// Moves the existing ghosts with their sources (position, velocity, mass, density, h), keeping the
 /// ghost set: valid while no particle has moved more than the reach margin since build_ghosts.
 void update_ghosts(Particles& P);
 
 /// Copies to every ghost the fields the force pass reads after the material update (T = sigma C, sound
-/// speed, pressure, failure flag), mirrored; with velocity_gradient also L (for the hourglass penalty).
+/// speed, failure flag), mirrored; with velocity_gradient also L (for the hourglass penalty).
 void sync_ghosts(Particles& P, bool velocity_gradient = false);
 
 /// The side of each plane the body lies on (+1 above, -1 below its position), from the centroid of the

@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <cstdint>
+#include <string>
 #include <vector>
 
 #include "core/heap_bytes.hpp"
@@ -22,6 +23,38 @@ TEST(MemoryUse, ParticlesCountEveryFieldOnce) {
     // Ghost bookkeeping of 10 ghosts: source (4 B), flip and contact (1 B each), offset (3 doubles).
     P.ghost_src.resize(10), P.ghost_flip.resize(10), P.ghost_contact.resize(10), P.ghost_offset.resize(10);
     EXPECT_EQ(P.heap_bytes(), 100u * (57u * 8u + 2u) + 10u * (4u + 1u + 1u + 24u));
+}
+
+// A ghost has only what the passes read of a neighbour: r 3, v 3, mass, rho, cs, L 9, T 9 = 27 doubles and
+// the two flags; the reals' own state, rates and scratch (30 doubles) stay at n_real.
+TEST(MemoryUse, GhostsHaveOnlyTheFieldsOfANeighbour) {
+    Particles P;
+    P.resize(100);
+    P.n_real = 100;
+    P.resize_with_ghosts(10);
+    EXPECT_EQ(P.size(), 110u);
+    EXPECT_EQ(P.heap_bytes(), 100u * (57u * 8u + 2u) + 10u * (27u * 8u + 2u));
+    EXPECT_EQ(P.e.size(), 100u);
+    EXPECT_EQ(P.T.c[8].size(), 110u);
+    P.h.resize(100), P.dh.resize(100);  // variable h: h for every neighbour, dh/dt for the reals
+    P.resize_with_ghosts(20);
+    EXPECT_EQ(P.h.size(), 120u);
+    EXPECT_EQ(P.dh.size(), 100u);
+}
+
+// Without the gradient correction C = I is not stored (Particles::keeps_corr): T = sigma. Whether that
+// changes no result is checked by the restart test (a checkpoint of such a run holds no C) and by the
+// byte-identical runs of docs/performance.md; here, that the 9 arrays are gone and only there.
+TEST(MemoryUse, WithoutTheCorrectionNoCorrectionMatrixIsStored) {
+    for (const char* corr : {"true", "false"}) {
+        const RunConfig cfg =
+            test::config_from("", {"body.diameter=2 mm", std::string("sph.gradient_correction=") + corr});
+        Propagator prop(cfg.prop, make_initial_state(cfg));
+        prop.step();
+        const Particles& P = prop.particles();
+        EXPECT_EQ(P.corr.c[4].size(), std::string(corr) == "true" ? P.n_real : 0u) << corr;
+        EXPECT_EQ(P.T.c[4].size(), P.size()) << corr;
+    }
 }
 
 TEST(MemoryUse, NestedVectorsCountTheirInnerBuffers) {
@@ -51,7 +84,7 @@ TEST(MemoryUse, PropagatorPartsHaveTheSizesOfTheirArrays) {
     EXPECT_LT(inside, pairs);
     // The packed records: 64 B (pass 1) and 192 B (pass 2) for every real and ghost.
     EXPECT_EQ(m.pass_records, (64 + 192) * nt);
-    // The lists: offsets and indices at least (threads 1.. add their build buffers).
+    // The lists: offsets and indices at least (and the threads' regions' room to grow).
     EXPECT_GE(m.neighbor_lists, 4 * (n + 1 + pairs));
     EXPECT_GE(m.particles, P.heap_bytes());
     // The corrector's copies: v and a (6), rho, e, drho, de, eps_p (5), S and dS (12) of the reals at least.
