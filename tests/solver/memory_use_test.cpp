@@ -40,6 +40,10 @@ TEST(MemoryUse, GhostsHaveOnlyTheFieldsOfANeighbour) {
     P.resize_with_ghosts(20);
     EXPECT_EQ(P.h.size(), 120u);
     EXPECT_EQ(P.dh.size(), 100u);
+    P.ghosts_carry_L = false;  // without the hourglass penalty no pass reads a neighbour's L
+    P.resize_with_ghosts(20);
+    EXPECT_EQ(P.L.c[0].size(), 100u);
+    EXPECT_EQ(P.heap_bytes(), 100u * (59u * 8u + 2u) + 20u * (19u * 8u + 2u));  // with h and dh
 }
 
 // Without the gradient correction C = I is not stored (Particles::keeps_corr): T = sigma. Whether that
