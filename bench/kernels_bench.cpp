@@ -164,7 +164,7 @@ static void BM_ForcePassPairOnce(benchmark::State& st) {
             if (ps.j[t] >= n || ps.j[t] > i) hf.push_back(ps.factor(t)), hj.push_back(ps.j[t]);
         off.push_back(hf.size());
     }
-    const ForceNode* R = ws.force.data();
+    const ForceNode* R = ws.records.force();
     const double h = sp.kernel.h, eta2 = sp.av_eta * sp.av_eta * h * h;
     std::vector<double> fs(3 * n), fv(3 * n), heat(n), mux(n);
     for (auto _ : st) {

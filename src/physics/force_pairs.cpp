@@ -33,7 +33,7 @@ template <int Level, bool VarH, bool Single>
 [[gnu::always_inline]] inline double force_particle(Particles& P, const SphParams& sp,
                                                     const PassWorkspace& ws, std::size_t i,
                                                     std::vector<double>& scratch) {
-    const ForceNode* nodes = ws.force.data();
+    const ForceNode* nodes = ws.records.force();
     const ForceNode& me = nodes[i];
     const double h = sp.kernel.h, eta2 = sp.av_eta * sp.av_eta * h * h;
     const double alpha = sp.av_alpha, beta = sp.av_beta;

@@ -63,7 +63,7 @@ template <bool Contact, KernelKind K, int Level, bool VarH, bool Single, bool Co
 [[gnu::always_inline]] inline void gradient_particle(Particles& P, const NeighborList& nl,
                                                      const SphParams& sp, PassWorkspace& ws, std::size_t i,
                                                      Scratch& scr, PairBlock& out, std::size_t& pos) {
-    const GradientNode* nodes = ws.grad.data();
+    const GradientNode* nodes = ws.records.grad();
     const std::uint32_t* idx = nl.index.data();
     const Kernel kern = sp.kernel;
     const double support2 = kern.support() * kern.support();

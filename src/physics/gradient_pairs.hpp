@@ -13,8 +13,8 @@
 namespace fragsph {
 
 /// Pass 1 for the real particles [out.i0, out.i1): P.corr, P.L, and their pairs within the support, into
-/// out (ws.pair_off and ws.pair_n say where). ws.grad must hold the records of every particle. Identical
-/// results at every isa.
+/// out (ws.pair_off and ws.pair_n say where). ws.records must hold pass 1's records of every particle.
+/// Identical results at every isa.
 void gradient_block(Isa isa, Particles& P, const NeighborList& nl, const SphParams& sp, PassWorkspace& ws,
                     PairBlock& out);
 

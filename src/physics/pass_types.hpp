@@ -7,9 +7,12 @@
 
 #include <algorithm>
 #include <array>
+#include <cstddef>
 #include <cstdint>
+#include <new>
 #include <vector>
 
+#include "core/heap_bytes.hpp"
 #include "core/kernel.hpp"
 
 namespace fragsph {
@@ -81,6 +84,34 @@ struct alignas(64) ForceNode {
     double pad[4];
 };
 
+/// The neighbour records of both passes in one buffer: pass 1's are not read once pass 2 writes its own (the
+/// constitutive update between them changes neither m nor rho), so pass 2's take their place, 64 B a
+/// particle fewer than two buffers. A pass begins each record's lifetime as it writes it (`put`).
+class PassRecords {
+public:
+    /// Room for n records of either kind; the contents are not kept.
+    void resize(std::size_t n) { size_scratch(buf_, n); }
+    std::size_t size() const { return buf_.size(); }
+    /// Writes record j of pass 1, or begins record j of pass 2 for its caller to fill; each kind is an array
+    /// of its own from the buffer's start (pass 1's in its first third), whose bytes the other kind reuses.
+    void put(std::size_t j, const GradientNode& g) { ::new (at(j * sizeof(GradientNode))) GradientNode(g); }
+    ForceNode& put_force(std::size_t j) { return *::new (at(j * sizeof(ForceNode))) ForceNode; }
+    /// The records as pass 1 and pass 2 read them (each after its own records were written).
+    const GradientNode* grad() const {
+        return std::launder(reinterpret_cast<const GradientNode*>(buf_.data()));
+    }
+    const ForceNode* force() const { return std::launder(reinterpret_cast<const ForceNode*>(buf_.data())); }
+    std::size_t heap_bytes() const { return fragsph::heap_bytes(buf_); }
+
+private:
+    void* at(std::size_t byte) { return reinterpret_cast<std::byte*>(buf_.data()) + byte; }
+    struct alignas(ForceNode) Slot {
+        std::byte bytes[sizeof(ForceNode)];
+    };
+    static_assert(sizeof(GradientNode) <= sizeof(Slot) && alignof(GradientNode) <= alignof(Slot));
+    std::vector<Slot> buf_;
+};
+
 /// The pairs within the support that one thread of pass 1 found for its block [i0, i1) of reals, one
 /// particle after the other (each in list order): kernel factor dW/dr / r [1/m^5] and neighbour index.
 /// Sized by the pairs found, not by the lists, so the skin pairs cost no memory here. The factors are in f,
@@ -105,8 +136,7 @@ struct PairSpan {
 
 /// Scratch of the passes, kept between steps so that nothing is allocated once warm.
 struct PassWorkspace {
-    std::vector<GradientNode> grad;
-    std::vector<ForceNode> force;
+    PassRecords records;
     std::vector<std::array<double, 6>>
         art;  ///< artificial stress R (xx, xy, xz, yy, yz, zz) [m^2/s^2 ... / kg]
     /// Pass 1 -> pass 2: the pairs of each real i within the support, in pair_blocks (one per thread of

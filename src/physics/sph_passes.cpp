@@ -22,7 +22,7 @@ namespace {
 template <bool ArtStress, bool Hourglass>
 double force_pair_sum(Particles& P, const SphParams& sp, const PassWorkspace& ws, std::size_t i,
                       double penalty_step) {
-    const ForceNode* nodes = ws.force.data();
+    const ForceNode* nodes = ws.records.force();
     const ForceNode& me = nodes[i];
     const double h = sp.kernel.h, eta2 = sp.av_eta * sp.av_eta * h * h;
     const double alpha = sp.av_alpha, beta = sp.av_beta;
@@ -140,7 +140,7 @@ void gradient_pass(Particles& P, const NeighborList& nl, const SphParams& sp, Pa
 
 void gradient_pass(Particles& P, const NeighborList& nl, const SphParams& sp, PassWorkspace& ws, Isa isa) {
     const std::size_t n = P.n_real, nt = P.size();
-    size_scratch(ws.grad, nt);
+    ws.records.resize(nt);
     size_scratch(ws.pair_off, n);
     size_scratch(ws.pair_n, n);
     if (sp.variable_h)
@@ -154,7 +154,7 @@ void gradient_pass(Particles& P, const NeighborList& nl, const SphParams& sp, Pa
             // The density form weighs each pair by the mass (SphParams::density_form), the volume form by
             // V_j.
             const double weight = sp.density_form ? P.mass[j] : P.mass[j] / P.rho[j];
-            ws.grad[j] = {P.r.x[j], P.r.y[j], P.r.z[j], P.v.x[j], P.v.y[j], P.v.z[j], weight, aux};
+            ws.records.put(j, {P.r.x[j], P.r.y[j], P.r.z[j], P.v.x[j], P.v.y[j], P.v.z[j], weight, aux});
         }
 #pragma omp single
         ws.pair_blocks.resize(static_cast<std::size_t>(omp_get_num_threads()));
@@ -172,7 +172,7 @@ void force_pass(Particles& P, const SphParams& sp, PassWorkspace& ws, Field& mu_
 void force_pass(Particles& P, const SphParams& sp, PassWorkspace& ws, Field& mu_max, double penalty_step,
                 Isa isa) {
     const std::size_t n = P.n_real, nt = P.size();
-    size_scratch(ws.force, nt);
+    ws.records.resize(nt);  // pass 1's records are not read any more: pass 2's take their place
     if (sp.art_stress > 0.0) size_scratch(ws.art, nt);
     mu_max.resize(n);
     if (sp.hourglass > 0.0 && P.hourglass_acc.x.size() != n) P.hourglass_acc.resize(n);  // zero at the start
@@ -180,10 +180,13 @@ void force_pass(Particles& P, const SphParams& sp, PassWorkspace& ws, Field& mu_
     {
 #pragma omp for schedule(static)
         for (std::size_t j = 0; j < nt; ++j) {
-            ForceNode& fn = ws.force[j];
+            // The weight as pass 1 formed it (its records are overwritten here): m / rho, or m in the density
+            // form; neither m nor rho has changed since.
+            const double vol = sp.density_form ? P.mass[j] : P.mass[j] / P.rho[j];
+            ForceNode& fn = ws.records.put_force(j);
             fn.x = P.r.x[j], fn.y = P.r.y[j], fn.z = P.r.z[j];
             fn.vx = P.v.x[j], fn.vy = P.v.y[j], fn.vz = P.v.z[j];
-            fn.vol = ws.grad[j].vol, fn.mass = P.mass[j], fn.rho = P.rho[j], fn.cs = P.cs[j];
+            fn.vol = vol, fn.mass = P.mass[j], fn.rho = P.rho[j], fn.cs = P.cs[j];
             for (int c = 0; c < 9; ++c) fn.T[c] = P.T.c[c][j];
             fn.h = sp.variable_h ? P.h[j] : sp.kernel.h;
         }

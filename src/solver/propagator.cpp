@@ -320,7 +320,7 @@ MemoryUse Propagator::memory_use() const {
     m.neighbor_lists = nl_.heap_bytes();
     m.pair_data = heap_bytes(ws_.pair_off, ws_.pair_n, ws_.pair_blocks);
     for (const PairBlock& b : ws_.pair_blocks) m.pair_data += heap_bytes(b.f, b.f32, b.j);
-    m.pass_records = heap_bytes(ws_.grad, ws_.force, ws_.art);
+    m.pass_records = ws_.records.heap_bytes() + heap_bytes(ws_.art);
     m.cell_grid = grid_.heap_bytes();
     m.list_guard = guard_.heap_bytes();
     return m;

@@ -86,8 +86,8 @@ TEST(MemoryUse, PropagatorPartsHaveTheSizesOfTheirArrays) {
     EXPECT_GE(m.pair_data, 12 * inside + 8 * n);
     EXPECT_LT(m.pair_data, 12 * pairs + 8 * n);
     EXPECT_LT(inside, pairs);
-    // The packed records: 64 B (pass 1) and 192 B (pass 2) for every real and ghost.
-    EXPECT_EQ(m.pass_records, (64 + 192) * nt);
+    // The packed records: 192 B (pass 2's, in whose place pass 1's 64 B were) for every real and ghost.
+    EXPECT_EQ(m.pass_records, 192 * nt);
     // The lists: offsets and indices at least (and the threads' regions' room to grow).
     EXPECT_GE(m.neighbor_lists, 4 * (n + 1 + pairs));
     EXPECT_GE(m.particles, P.heap_bytes());
