@@ -15,7 +15,7 @@
 namespace fragsph {
 
 /// Pass 2 for the real particles [i0, i1): P.acc, the viscous heating added to P.de, and mu_max. Reads
-/// ws.force and the compacted pairs of pass 1. Identical results at every isa.
+/// ws.records (pass 2's) and the compacted pairs of pass 1. Identical results at every isa.
 void force_block(Isa isa, Particles& P, const SphParams& sp, const PassWorkspace& ws, Field& mu_max,
                  std::size_t i0, std::size_t i1);
 
