@@ -119,8 +119,8 @@ struct Particles {
     /// Sizes the arrays for the n_real reals and ng ghosts after them. Only what the passes read of a
     /// neighbour (position, velocity, mass, density, h, sound speed, T, the flags, and L if ghosts_carry_L)
     /// has ghost entries; the reals' own state, rates and scratch (e, S, eps_p, p, eps_rate, C, the rates)
-    /// have n_real: a ghost's pressure is in its T, its energy is never read (31 doubles a ghost fewer, 40
-    /// without the hourglass penalty).
+    /// have n_real: a ghost's pressure is in its T, its energy is never read (30 doubles a ghost fewer, 39
+    /// without the hourglass penalty; one more each with variable h).
     void resize_with_ghosts(std::size_t ng) { resize(n_real + ng, n_real); }
 
 private:
