@@ -38,6 +38,7 @@ void NeighborList::build(const Particles& P, const CellGrid& grid, double radius
     // buffer of its own. After the prefix sum the blocks are moved to their places (close_gaps). So the
     // lists take their own size and the regions' room to grow, not a second copy of the other threads'
     // blocks. The lists are those of a serial build, in the same order, whatever the thread count.
+    bool learn = false;  // this build counts the blocks first (a new team); shared
 #pragma omp parallel
     {
         const std::size_t t = static_cast<std::size_t>(omp_get_thread_num());
@@ -45,8 +46,8 @@ void NeighborList::build(const Particles& P, const CellGrid& grid, double radius
         const auto [i0, i1] = thread_block(n);
         const auto r2max = [&](std::size_t i) { return own ? own[i] * own[i] : radius * radius; };
 #pragma omp single
-        learn_ = used_.size() != nt;
-        if (learn_) {
+        learn = used_.size() != nt;
+        if (learn) {
             // A new team has no last build: it counts its blocks first (one scan more, once a run), since
             // regions too small would hold the lists twice, in the buffers and in `index`, for a moment.
             std::vector<std::uint32_t> one;

@@ -46,7 +46,6 @@ private:
     std::vector<std::size_t> first_;  // the first real of thread t's block
     std::vector<std::vector<std::uint32_t>> overflow_;  // what outgrew a region; freed after the build
     std::size_t touched_ = 0;  // the most entries `index` has held (its resident part)
-    bool learn_ = false;       // this build counts the blocks first (a new team)
 };
 
 }  // namespace fragsph

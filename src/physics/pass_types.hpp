@@ -91,7 +91,6 @@ class PassRecords {
 public:
     /// Room for n records of either kind; the contents are not kept.
     void resize(std::size_t n) { size_scratch(buf_, n); }
-    std::size_t size() const { return buf_.size(); }
     /// Writes record j of pass 1, or begins record j of pass 2 for its caller to fill (its pad is left as
     /// it is: no level reads it); each kind is an array of its own from the buffer's start (pass 1's in its
     /// first third), whose bytes the other kind reuses.

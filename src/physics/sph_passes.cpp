@@ -91,6 +91,12 @@ double force_pair_sum(Particles& P, const SphParams& sp, const PassWorkspace& ws
     return mu_max;
 }
 
+/// The weight of neighbour j in both passes' sums: the mass in the density form (SphParams::density_form),
+/// the volume m / rho in the volume form. Pass 2 forms it again, so it must be the same expression.
+double pair_weight(const Particles& P, const SphParams& sp, std::size_t j) {
+    return sp.density_form ? P.mass[j] : P.mass[j] / P.rho[j];
+}
+
 /// GradientNode::contact of particle j (real or ghost).
 double contact_code(const Particles& P, std::size_t j) {
     if (j < P.n_real) return 3.0 - P.released[j];
@@ -151,10 +157,8 @@ void gradient_pass(Particles& P, const NeighborList& nl, const SphParams& sp, Pa
         for (std::size_t j = 0; j < nt; ++j) {
             // GradientNode::aux: read only with contact planes or variable h.
             const double aux = sp.contact ? contact_code(P, j) : sp.variable_h ? P.h[j] : 0.0;
-            // The density form weighs each pair by the mass (SphParams::density_form), the volume form by
-            // V_j.
-            const double weight = sp.density_form ? P.mass[j] : P.mass[j] / P.rho[j];
-            ws.records.put(j, {P.r.x[j], P.r.y[j], P.r.z[j], P.v.x[j], P.v.y[j], P.v.z[j], weight, aux});
+            ws.records.put(
+                j, {P.r.x[j], P.r.y[j], P.r.z[j], P.v.x[j], P.v.y[j], P.v.z[j], pair_weight(P, sp, j), aux});
         }
 #pragma omp single
         ws.pair_blocks.resize(static_cast<std::size_t>(omp_get_num_threads()));
@@ -180,9 +184,9 @@ void force_pass(Particles& P, const SphParams& sp, PassWorkspace& ws, Field& mu_
     {
 #pragma omp for schedule(static)
         for (std::size_t j = 0; j < nt; ++j) {
-            // The weight as pass 1 formed it (its records are overwritten here): m / rho, or m in the density
-            // form; neither m nor rho has changed since.
-            const double vol = sp.density_form ? P.mass[j] : P.mass[j] / P.rho[j];
+            // The weight as pass 1 formed it (its records are overwritten here): neither m nor rho has
+            // changed since.
+            const double vol = pair_weight(P, sp, j);
             ForceNode& fn = ws.records.put_force(j);
             fn.x = P.r.x[j], fn.y = P.r.y[j], fn.z = P.r.z[j];
             fn.vx = P.v.x[j], fn.vy = P.v.y[j], fn.vz = P.v.z[j];

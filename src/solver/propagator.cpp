@@ -37,8 +37,7 @@ Propagator::Propagator(PropagatorConfig cfg, Particles initial)
     : cfg_(std::move(cfg)), P_(std::move(initial)) {
     P_.n_real = P_.size();
     if (cfg_.sph.variable_h) P_.h.assign(P_.n_real, cfg_.sph.kernel.h), P_.dh.assign(P_.n_real, 0.0);
-    P_.keeps_corr = cfg_.sph.corrected, P_.ghosts_carry_L = cfg_.sph.hourglass > 0.0;
-    P_.resize(P_.n_real);
+    fit_fields();
     sides_ = body_sides(P_, cfg_.planes);
     evaluate();
     if (auto h = check_health(P_)) throw NonFiniteError(0, 0.0, *h);
@@ -47,10 +46,14 @@ Propagator::Propagator(PropagatorConfig cfg, Particles initial)
 Propagator::Propagator(PropagatorConfig cfg, Particles reals, const PropagatorClock& clock)
     : cfg_(std::move(cfg)), P_(std::move(reals)) {
     P_.n_real = P_.size();
-    P_.keeps_corr = cfg_.sph.corrected, P_.ghosts_carry_L = cfg_.sph.hourglass > 0.0;
-    P_.resize(P_.n_real);  // without the correction, no C (a checkpoint of such a run holds none)
+    fit_fields();  // a checkpoint made without the correction holds no C
     t_ = clock.t, dt_ = clock.dt, steps_ = clock.steps, rebuilds_ = clock.rebuilds;
     reflections_ = clock.reflections, sides_ = clock.sides;
+}
+
+void Propagator::fit_fields() {
+    P_.keeps_corr = cfg_.sph.corrected, P_.ghosts_carry_L = cfg_.sph.hourglass > 0.0;
+    P_.resize(P_.n_real);
 }
 
 bool Propagator::lists_stale() const {

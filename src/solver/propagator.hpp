@@ -102,6 +102,9 @@ public:
     Vec3 angular_momentum() const;   ///< about the origin [kg m^2/s]
 
 private:
+    /// Sizes the reals' arrays for the scheme: no C without the correction, the ghosts' L only with the
+    /// hourglass penalty (Particles::keeps_corr, ghosts_carry_L).
+    void fit_fields();
     void evaluate(double step_dt = 0.0);  ///< step_dt: the step being taken (0 at t = 0)
     bool lists_stale() const;  ///< true once particles may have crossed the skin since the last build
     void rebuild_lists();
