@@ -128,12 +128,16 @@ static void BM_ForcePassCachedRecords(benchmark::State& st) {
     State& s = state();
     Particles P = s.prop.particles();
     PassWorkspace ws;
-    const NeighborList& nl = s.prop.neighbors();
+    NeighborList nl = s.prop.neighbors();  // a copy, rewired below (pass 2 reads the pairs through it)
     gradient_pass(P, nl, s.cfg.prop.sph, ws);
     const std::size_t n = P.n_real;
-    for (std::size_t i = 0; i < n; ++i)
-        for (std::uint32_t t = 0; t < ws.pair_n[i]; ++t)
-            ws.pair_j_mut(i)[t] = static_cast<std::uint32_t>((i + 1 + t % 32) % n);
+    for (std::size_t i = 0; i < n; ++i) {
+        const PairSpan ps = ws.pairs(i);
+        std::uint32_t t = 0;
+        for (std::uint32_t e = 0; e < ps.listed; ++e)
+            if (ps.keep[e / 64] >> (e % 64) & 1u)
+                nl.index[nl.offset[i] + e] = static_cast<std::uint32_t>((i + 1 + t++ % 32) % n);
+    }
     Field mu;
     for (auto _ : st) force_pass(P, s.cfg.prop.sph, ws, mu, 0.0, best_isa());
     per_particle(st, n);
@@ -160,8 +164,9 @@ static void BM_ForcePassPairOnce(benchmark::State& st) {
     std::vector<std::uint32_t> hj;
     for (std::size_t i = 0; i < n; ++i) {
         const PairSpan ps = ws.pairs(i);
+        const std::vector<std::uint32_t> pj = ps.indices();
         for (std::uint32_t t = 0; t < ps.n; ++t)
-            if (ps.j[t] >= n || ps.j[t] > i) hf.push_back(ps.factor(t)), hj.push_back(ps.j[t]);
+            if (pj[t] >= n || pj[t] > i) hf.push_back(ps.factor(t)), hj.push_back(pj[t]);
         off.push_back(hf.size());
     }
     const ForceNode* R = ws.records.force();

@@ -1,7 +1,8 @@
 /** @file
  *  @brief Packing the kept lanes of a 4-lane group to the front at the AVX2 level, which has no compress:
  *  a permutation from a 16-entry table indexed by the keep mask. Shared by the neighbour build's candidate
- *  scan (core/cell_grid_avx2.cpp) and pass 1's first stage (physics/gather_avx2.hpp). */
+ *  scan (core/cell_grid_avx2.cpp) and pass 1's first stage (physics/gather_avx2.hpp); the 8-lane table
+ *  packs pass 2's neighbour indices from pass 1's keep bits. */
 #pragma once
 
 #include <array>
@@ -34,6 +35,19 @@ constexpr PackTables pack_tables() {
 }
 inline constexpr PackTables kPack = pack_tables();
 
+/// For each 8-bit keep mask, the lane order that packs the kept 32-bit indices of an 8-lane group to the
+/// front (bytes, widened on load: 2 KiB).
+constexpr std::array<std::array<std::uint8_t, 8>, 256> pack8_table() {
+    std::array<std::array<std::uint8_t, 8>, 256> t{};
+    for (int mask = 0; mask < 256; ++mask) {
+        int k = 0;
+        for (int l = 0; l < 8; ++l)
+            if (mask >> l & 1) t[mask][k++] = static_cast<std::uint8_t>(l);
+    }
+    return t;
+}
+inline constexpr std::array<std::array<std::uint8_t, 8>, 256> kPack8 = pack8_table();
+
 /// The permutation that packs the kept doubles of a group (keep mask) to the front, for put_kept.
 [[gnu::target("arch=x86-64-v3")]] inline __m256i double_order(int keep) {
     return _mm256_loadu_si256(reinterpret_cast<const __m256i*>(kPack.doubles[keep].data()));
@@ -51,6 +65,16 @@ inline constexpr PackTables kPack = pack_tables();
     _mm_storeu_si128(reinterpret_cast<__m128i*>(dst),
                      _mm_castps_si128(_mm_permutevar_ps(_mm_castsi128_ps(j), order)));
     return static_cast<std::uint32_t>(std::popcount(static_cast<unsigned>(keep)));
+}
+
+/// The kept indices of the 8-lane group j (keep mask) packed to the front, stored at dst (eight are
+/// written); returns how many were kept.
+[[gnu::target("arch=x86-64-v3")]] inline std::uint32_t put_kept8(std::uint32_t* dst, unsigned keep,
+                                                                 __m256i j) {
+    const __m256i order =
+        _mm256_cvtepu8_epi32(_mm_loadl_epi64(reinterpret_cast<const __m128i*>(kPack8[keep].data())));
+    _mm256_storeu_si256(reinterpret_cast<__m256i*>(dst), _mm256_permutevar8x32_epi32(j, order));
+    return static_cast<std::uint32_t>(std::popcount(keep));
 }
 
 }  // namespace fragsph::avx2

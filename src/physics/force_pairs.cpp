@@ -32,7 +32,8 @@ constexpr int kFields = 11;  // scratch arrays per pair
 template <int Level, bool VarH, bool Single>
 [[gnu::always_inline]] inline double force_particle(Particles& P, const SphParams& sp,
                                                     const PassWorkspace& ws, std::size_t i,
-                                                    std::vector<double>& scratch) {
+                                                    std::vector<double>& scratch,
+                                                    std::vector<std::uint32_t>& pair_j) {
     const ForceNode* nodes = ws.records.force();
     const ForceNode& me = nodes[i];
     const double h = sp.kernel.h, eta2 = sp.av_eta * sp.av_eta * h * h;
@@ -44,8 +45,22 @@ template <int Level, bool VarH, bool Single>
         else
             return span.f;
     }();
-    const std::uint32_t* pj = span.j;
     const std::uint32_t m = span.n;
+    // The pairs' neighbour indices from the keep bits over i's list (a group of 16 of slack).
+    if (pair_j.size() < m + 16) pair_j.resize(m + 16);
+    std::uint32_t* pj = pair_j.data();
+    {
+        std::uint32_t s = 0, k = 0;
+#if FRAGSPH_ISA_LEVELS
+        if constexpr (Level == 4)
+            k = avx512::pair_indices(span.keep, span.list, span.listed, pj), s = span.listed;
+        if constexpr (Level == 3) k = avx2::pair_indices(span.keep, span.list, span.listed, pj, s);
+#endif
+        for (; s < span.listed; ++s) {  // the list, or what the wide loop left of it
+            pj[k] = span.list[s];
+            k += static_cast<std::uint32_t>(span.keep[s / 64] >> (s % 64) & 1u);
+        }
+    }
     const std::size_t cap = m + lanes::kLanes;
     if (scratch.size() < kFields * cap) scratch.resize(kFields * cap);
     double* col[kFields];
@@ -126,8 +141,9 @@ template <int Level, bool VarH, bool Single>
 [[gnu::always_inline]] inline void particles(Particles& P, const SphParams& sp, const PassWorkspace& ws,
                                              Field& mu_max, std::size_t i0, std::size_t i1) {
     thread_local std::vector<double> scratch;  // per thread, kept: nothing is allocated once warm
+    thread_local std::vector<std::uint32_t> pair_j;
     for (std::size_t i = i0; i < i1; ++i)
-        mu_max[i] = force_particle<Level, VarH, Single>(P, sp, ws, i, scratch);
+        mu_max[i] = force_particle<Level, VarH, Single>(P, sp, ws, i, scratch, pair_j);
 }
 
 template <int Level>

@@ -32,7 +32,7 @@ namespace fragsph::avx2 {
 template <bool Contact, bool PairSupport = false>
 [[gnu::target("arch=x86-64-v3")]] inline std::uint32_t gather_pairs(
     const GradientNode* nodes, const GradientNode& me, const std::uint32_t* idx, std::uint32_t count,
-    double skip_r2, const avx512::PairColumns& col, std::uint32_t* pj, std::uint32_t m) {
+    double skip_r2, const avx512::PairColumns& col, std::uint32_t* pj, std::uint32_t m, std::uint64_t* bits) {
     const __m256d mx = _mm256_set1_pd(me.x), my = _mm256_set1_pd(me.y), mz = _mm256_set1_pd(me.z);
     const __m256d mvx = _mm256_set1_pd(me.vx), mvy = _mm256_set1_pd(me.vy), mvz = _mm256_set1_pd(me.vz);
     const __m256d skip = _mm256_set1_pd(skip_r2), two = _mm256_set1_pd(2.0), one = _mm256_set1_pd(1.0);
@@ -67,25 +67,36 @@ template <bool Contact, bool PairSupport = false>
             put_kept(col.cw + m, order, _mm256_blendv_pd(_mm256_mul_pd(b[3], mc2), one, held));
         }
         m += put_kept(pj + m, keep, _mm_loadu_si128(reinterpret_cast<const __m128i*>(idx + s)));
+        bits[s / 64] |= static_cast<std::uint64_t>(keep) << (s % 64);  // s is a multiple of 4
     }
     return m;
 }
 
-/// As avx512::compact_pairs, four pairs at a time: the factors F != 0 to pf and their indices (from pj) to
-/// qj, packed to the front.
+/// As avx512::compact_pairs, four pairs at a time: the factors F != 0 to pf, packed to the front.
 [[gnu::target("arch=x86-64-v3")]] inline std::uint32_t compact_pairs(const double* F, std::uint32_t m,
-                                                                     double* pf, const std::uint32_t* pj,
-                                                                     std::uint32_t* qj, std::uint32_t& done) {
+                                                                     double* pf, std::uint32_t& done) {
     std::uint32_t k = 0, t = 0;
     for (; t + 4 <= m; t += 4) {
         const __m256d f = _mm256_loadu_pd(F + t);
         const int keep = _mm256_movemask_pd(_mm256_cmp_pd(f, _mm256_setzero_pd(), _CMP_NEQ_UQ));
-        const __m256i order = double_order(keep);
-        const __m128i j = _mm_loadu_si128(reinterpret_cast<const __m128i*>(pj + t));
-        put_kept(pf + k, order, f);
-        k += put_kept(qj + k, keep, j);
+        put_kept(pf + k, double_order(keep), f);
+        k += static_cast<std::uint32_t>(std::popcount(static_cast<unsigned>(keep)));
     }
     done = t;
+    return k;
+}
+
+/// As avx512::pair_indices, eight list entries (one byte of keep bits) at a time, for the first
+/// (listed / 8) * 8; sets done to those handled.
+[[gnu::target("arch=x86-64-v3")]] inline std::uint32_t pair_indices(const std::uint64_t* keep,
+                                                                    const std::uint32_t* list,
+                                                                    std::uint32_t listed, std::uint32_t* out,
+                                                                    std::uint32_t& done) {
+    const auto* bytes = reinterpret_cast<const unsigned char*>(keep);  // bits s .. s + 7 in byte s / 8 (x86)
+    std::uint32_t k = 0, s = 0;
+    for (; s + 8 <= listed; s += 8)
+        k += put_kept8(out + k, bytes[s / 8], _mm256_loadu_si256(reinterpret_cast<const __m256i*>(list + s)));
+    done = s;
     return k;
 }
 

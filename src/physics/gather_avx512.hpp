@@ -10,6 +10,7 @@
 
 #include <bit>
 #include <cstdint>
+#include <cstring>
 
 #include "physics/pass_types.hpp"
 
@@ -67,7 +68,8 @@ struct PairColumns {
 }
 
 /// Appends the pairs within skip_r2 among the `count` listed neighbours idx[0 ..) of `me` to the columns
-/// from index m on, their indices to pj[m ..), and returns the new m. Each compressed store writes a whole
+/// from index m on, their indices to pj[m ..), sets their keep bits (bit s of bits for list entry s; the
+/// words are zero on entry), and returns the new m. Each compressed store writes a whole
 /// lane group; the caller's slack of one group absorbs what lies past the kept pairs. The last, partial
 /// group reads `me` in its idle lanes and keeps none of them.
 /// PairSupport (variable h without contact planes, where GradientNode::aux holds h): a pair is kept within
@@ -75,7 +77,7 @@ struct PairColumns {
 template <bool Contact, bool PairSupport = false>
 [[gnu::target("arch=x86-64-v4")]] inline std::uint32_t gather_pairs(
     const GradientNode* nodes, const GradientNode& me, const std::uint32_t* idx, std::uint32_t count,
-    double skip_r2, const PairColumns& col, std::uint32_t* pj, std::uint32_t m) {
+    double skip_r2, const PairColumns& col, std::uint32_t* pj, std::uint32_t m, std::uint64_t* bits) {
     static_assert(sizeof(GradientNode) == 64, "one record per 64-byte load");
     const __m512d mx = _mm512_set1_pd(me.x), my = _mm512_set1_pd(me.y), mz = _mm512_set1_pd(me.z);
     const __m512d mvx = _mm512_set1_pd(me.vx), mvy = _mm512_set1_pd(me.vy), mvz = _mm512_set1_pd(me.vz);
@@ -115,27 +117,43 @@ template <bool Contact, bool PairSupport = false>
         const __m256i j = _mm256_maskz_loadu_epi32(live, idx + s);
         _mm256_storeu_si256(reinterpret_cast<__m256i*>(pj + m), _mm256_maskz_compress_epi32(keep, j));
         m += static_cast<std::uint32_t>(std::popcount(static_cast<unsigned>(keep)));
+        reinterpret_cast<unsigned char*>(bits)[s / 8] = keep;  // the group's bits are byte s / 8 (x86)
     }
     return m;
 }
 
 /// Pass 1's last step for the first (m / 8) * 8 pairs: those with a factor F != 0 (the scalar loop's test)
-/// keep their factor, written to pf from 0 on, and their index, read from pj and written to qj from 0 on
-/// (straight into the thread's pair block; qj == pj compacts in place, as a compressed store never reaches
-/// entries not yet read). Both get whole lane groups. Sets done to the pairs handled; returns those kept.
+/// keep their factor, written to pf from 0 on (whole lane groups). Sets done to the pairs handled; returns
+/// those kept.
 [[gnu::target("arch=x86-64-v4")]] inline std::uint32_t compact_pairs(const double* F, std::uint32_t m,
-                                                                     double* pf, const std::uint32_t* pj,
-                                                                     std::uint32_t* qj, std::uint32_t& done) {
+                                                                     double* pf, std::uint32_t& done) {
     std::uint32_t k = 0, t = 0;
     for (; t + 8 <= m; t += 8) {
         const __m512d f = _mm512_loadu_pd(F + t);
         const __mmask8 keep = _mm512_cmp_pd_mask(f, _mm512_setzero_pd(), _CMP_NEQ_UQ);
-        const __m256i j = _mm256_loadu_si256(reinterpret_cast<const __m256i*>(pj + t));
         _mm512_storeu_pd(pf + k, _mm512_maskz_compress_pd(keep, f));
-        _mm256_storeu_si256(reinterpret_cast<__m256i*>(qj + k), _mm256_maskz_compress_epi32(keep, j));
         k += static_cast<std::uint32_t>(std::popcount(static_cast<unsigned>(keep)));
     }
     done = t;
+    return k;
+}
+
+/// Pass 2's neighbour indices from pass 1's keep bits (PairSpan::indices), 16 list entries at a time:
+/// writes the pairs' indices to out (a whole group of 16 past them; the caller's slack) and returns how
+/// many.
+[[gnu::target("arch=x86-64-v4")]] inline std::uint32_t pair_indices(const std::uint64_t* keep,
+                                                                    const std::uint32_t* list,
+                                                                    std::uint32_t listed,
+                                                                    std::uint32_t* out) {
+    std::uint32_t k = 0;
+    for (std::uint32_t s = 0; s < listed; s += 16) {
+        const __mmask16 live = static_cast<__mmask16>(listed - s >= 16 ? 0xFFFFu : (1u << (listed - s)) - 1u);
+        std::uint16_t bits;  // bits s .. s + 15 (little-endian words); none beyond the list is set
+        std::memcpy(&bits, reinterpret_cast<const unsigned char*>(keep) + s / 8, sizeof bits);
+        const __m512i j = _mm512_maskz_loadu_epi32(live, list + s);
+        _mm512_storeu_si512(out + k, _mm512_maskz_compress_epi32(bits, j));
+        k += static_cast<std::uint32_t>(std::popcount(static_cast<unsigned>(bits)));
+    }
     return k;
 }
 

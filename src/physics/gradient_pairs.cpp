@@ -62,7 +62,8 @@ void reserve_fresh(std::vector<T>& v, std::size_t n) {
 template <bool Contact, KernelKind K, int Level, bool VarH, bool Single, bool Corr>
 [[gnu::always_inline]] inline void gradient_particle(Particles& P, const NeighborList& nl,
                                                      const SphParams& sp, PassWorkspace& ws, std::size_t i,
-                                                     Scratch& scr, PairBlock& out, std::size_t& pos) {
+                                                     Scratch& scr, PairBlock& out, std::size_t& pos,
+                                                     std::size_t& kpos) {
     const GradientNode* nodes = ws.records.grad();
     const std::uint32_t* idx = nl.index.data();
     const Kernel kern = sp.kernel;
@@ -79,7 +80,13 @@ template <bool Contact, KernelKind K, int Level, bool VarH, bool Single, bool Co
     const std::size_t cap = s1 - s0 + lanes::kLanes;
     if (scr.cols.size() < kFields * cap) scr.cols.resize(kFields * cap);
     if (scr.j.size() < cap) scr.j.resize(cap);
-    std::uint32_t* J = scr.j.data();  // the gathered pairs' indices (the kept ones go to the pair block)
+    std::uint32_t* J = scr.j.data();  // the gathered pairs' indices
+    // The keep bits of i's list, in the pair block: stage 1 sets those of the pairs it gathers, and those
+    // whose factor turns out 0 are cleared after stage 2.
+    const std::uint32_t words = keep_words(s1 - s0);
+    grow(out.keep, kpos + words);
+    std::uint64_t* bits = out.keep.data() + kpos;
+    std::fill_n(bits, words, std::uint64_t{0});
     double *X = scr.cols.data(), *Y = X + cap, *Z = Y + cap, *U = Z + cap, *V = U + cap, *W = V + cap;
     double *VOL = W + cap, *R2 = VOL + cap, *CW = R2 + cap, *F = CW + cap, *HH = F + cap;
 
@@ -88,11 +95,12 @@ template <bool Contact, KernelKind K, int Level, bool VarH, bool Single, bool Co
 #if FRAGSPH_ISA_LEVELS
     if constexpr (Level == 4) {
         const avx512::PairColumns col{X, Y, Z, U, V, W, VOL, R2, CW};
-        m = avx512::gather_pairs<Contact, PairSupport>(nodes, me, idx + s0, s1 - s0, skip_r2, col, J, 0);
+        m = avx512::gather_pairs<Contact, PairSupport>(nodes, me, idx + s0, s1 - s0, skip_r2, col, J, 0,
+                                                       bits);
         s = s1;
     } else if constexpr (Level == 3) {
         const avx512::PairColumns col{X, Y, Z, U, V, W, VOL, R2, CW};
-        m = avx2::gather_pairs<Contact, PairSupport>(nodes, me, idx + s0, s1 - s0, skip_r2, col, J, 0);
+        m = avx2::gather_pairs<Contact, PairSupport>(nodes, me, idx + s0, s1 - s0, skip_r2, col, J, 0, bits);
         s = s0 + (s1 - s0) / 4 * 4;
     }
 #endif
@@ -111,7 +119,9 @@ template <bool Contact, KernelKind K, int Level, bool VarH, bool Single, bool Co
             const double hs = me.aux + nb.aux;
             lim = hs * hs * (1.0 + 1e-9);
         }
-        m += r2 > lim ? 0u : 1u;
+        const std::uint32_t kept = r2 > lim ? 0u : 1u;
+        bits[(s - s0) / 64] |= std::uint64_t{kept} << ((s - s0) % 64);
+        m += kept;
     }
     // Padding to whole lane groups: beyond the support (f = 0) with zero differences, so it adds zeros.
     const std::uint32_t m_pad = lanes::padded(m);
@@ -159,34 +169,39 @@ template <bool Contact, KernelKind K, int Level, bool VarH, bool Single, bool Co
         }
     }
     // Pairs with f = 0 (the 1e-9 margin, or a contact pair that let go) are dropped; list order is kept.
-    // The factors and the indices go to the thread's block at once (a whole lane group may be written past
-    // the kept ones; the block reserved its listed pairs and a group, so this never reallocates).
-    // With single-precision pairs the factors are compacted in the scratch and stored as floats after
-    // (exactly: stage 2 rounded them).
+    // The factors go to the thread's block at once (a whole lane group may be written past the kept ones;
+    // the block reserved its listed pairs and a group, so this never reallocates). With single-precision
+    // pairs they are compacted in the scratch and stored as floats after (exactly: stage 2 rounded them).
     if constexpr (Single) {
         grow(scr.kept, m + lanes::kLanes);
     } else {
         grow(out.f, pos + m + lanes::kLanes);
     }
-    grow(out.j, pos + m + lanes::kLanes);
     double* pair_f = Single ? scr.kept.data() : out.f.data() + pos;
-    std::uint32_t* pair_j = out.j.data() + pos;
     std::uint32_t k = 0, t = 0;
 #if FRAGSPH_ISA_LEVELS
-    if constexpr (Level == 4) k = avx512::compact_pairs(F, m, pair_f, J, pair_j, t);
-    if constexpr (Level == 3) k = avx2::compact_pairs(F, m, pair_f, J, pair_j, t);
+    if constexpr (Level == 4) k = avx512::compact_pairs(F, m, pair_f, t);
+    if constexpr (Level == 3) k = avx2::compact_pairs(F, m, pair_f, t);
 #endif
     for (; t < m; ++t) {  // the pairs, or what the wide loop left of them
-        pair_f[k] = F[t], pair_j[k] = J[t];
+        pair_f[k] = F[t];
         k += F[t] != 0.0 ? 1u : 0u;
+    }
+    if (k != m) {  // rare: clear the bits of the gathered pairs whose factor is 0 (the q-th set bit is F[q])
+        std::uint32_t q = 0;
+        for (std::uint32_t w = 0; w < words; ++w)
+            for (std::uint64_t b = bits[w]; b != 0; b &= b - 1, ++q)
+                if (F[q] == 0.0) bits[w] &= ~(b & -b);
     }
     if constexpr (Single) {
         grow(out.f32, pos + k);
         for (std::uint32_t q = 0; q < k; ++q) out.f32[pos + q] = static_cast<float>(pair_f[q]);
     }
     ws.pair_off[i] = static_cast<std::uint32_t>(pos);
+    ws.keep_off[i] = static_cast<std::uint32_t>(kpos);
     ws.pair_n[i] = k;
     pos += k;
+    kpos += words;
 
     double a[9];
     for (int c = 0; c < 9; ++c) a[c] = lanes::sum(acc[6 + c]);
@@ -228,15 +243,20 @@ template <int Level, bool VarH, bool Single, bool Corr>
         std::vector<float>().swap(out.f32);
         reserve_fresh(out.f, listed);
     }
-    reserve_fresh(out.j, listed);
-    std::size_t pos = 0;
+    // Each particle's keep bits are at most its listed entries / 64 and one word.
+    reserve_fresh(out.keep, (nl.offset[out.i1] - nl.offset[out.i0]) / 64 + (out.i1 - out.i0) + 1);
+    std::size_t pos = 0, kpos = 0;
     for (std::size_t i = out.i0; i < out.i1; ++i) {
         if (c)
-            w ? gradient_particle<true, wendland, Level, VarH, Single, Corr>(P, nl, sp, ws, i, scr, out, pos)
-              : gradient_particle<true, cubic, Level, VarH, Single, Corr>(P, nl, sp, ws, i, scr, out, pos);
+            w ? gradient_particle<true, wendland, Level, VarH, Single, Corr>(P, nl, sp, ws, i, scr, out, pos,
+                                                                             kpos)
+              : gradient_particle<true, cubic, Level, VarH, Single, Corr>(P, nl, sp, ws, i, scr, out, pos,
+                                                                          kpos);
         else
-            w ? gradient_particle<false, wendland, Level, VarH, Single, Corr>(P, nl, sp, ws, i, scr, out, pos)
-              : gradient_particle<false, cubic, Level, VarH, Single, Corr>(P, nl, sp, ws, i, scr, out, pos);
+            w ? gradient_particle<false, wendland, Level, VarH, Single, Corr>(P, nl, sp, ws, i, scr, out, pos,
+                                                                              kpos)
+              : gradient_particle<false, cubic, Level, VarH, Single, Corr>(P, nl, sp, ws, i, scr, out, pos,
+                                                                           kpos);
     }
 }
 

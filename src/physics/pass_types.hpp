@@ -7,6 +7,7 @@
 
 #include <algorithm>
 #include <array>
+#include <bit>
 #include <cstddef>
 #include <cstdint>
 #include <new>
@@ -14,6 +15,7 @@
 
 #include "core/heap_bytes.hpp"
 #include "core/kernel.hpp"
+#include "core/neighbor_list.hpp"
 
 namespace fragsph {
 
@@ -113,25 +115,50 @@ private:
 };
 
 /// The pairs within the support that one thread of pass 1 found for its block [i0, i1) of reals, one
-/// particle after the other (each in list order): kernel factor dW/dr / r [1/m^5] and neighbour index.
-/// Sized by the pairs found, not by the lists, so the skin pairs cost no memory here. The factors are in f,
-/// or with SphParams::single_pairs rounded to single precision in f32 (the other stays empty).
+/// particle after the other (each in list order): kernel factor dW/dr / r [1/m^5], and which of the
+/// particle's listed neighbours they are, as keep bits over its list (bit t of its words: list entry t is a
+/// pair), not as indices: (listed + 63) / 64 words of 8 bytes a particle against 4 bytes a pair. Sized by
+/// the pairs found, not by the lists, so the skin pairs cost no memory here but their bit. The factors are
+/// in f, or with SphParams::single_pairs rounded to single precision in f32 (the other stays empty).
 struct PairBlock {
     std::vector<double> f;
     std::vector<float> f32;
-    std::vector<std::uint32_t> j;
+    std::vector<std::uint64_t> keep;
     std::size_t i0 = 0, i1 = 0;
 };
 
+/// Keep-bit words of a list of `listed` entries.
+constexpr std::uint32_t keep_words(std::uint32_t listed) {
+    return (listed + 63) / 64;
+}
+
 /// One particle's pairs from pass 1: n kernel factors (in f, or in f32 with single-precision pairs; the
-/// other is null) and neighbour indices j.
+/// other is null), and its list (listed entries) with the keep bits that say which entries they are.
 struct PairSpan {
     const double* f;
     const float* f32;
-    const std::uint32_t* j;
+    const std::uint64_t* keep;
+    const std::uint32_t* list;
+    std::uint32_t listed;
     std::uint32_t n;
     /// Pair k's factor, widened to double.
     double factor(std::uint32_t k) const { return f32 ? static_cast<double>(f32[k]) : f[k]; }
+    /// Writes the pairs' neighbour indices, in list order, to out[0 .. n); returns n.
+    std::uint32_t indices(std::uint32_t* out) const {
+        std::uint32_t k = 0;
+        for (std::uint32_t w = 0; w < keep_words(listed); ++w)
+            for (std::uint64_t b = keep[w]; b != 0; b &= b - 1) out[k++] = list[64 * w + std::countr_zero(b)];
+        return k;
+    }
+    /// The same as a vector, sized by the set bits (n, unless the bits and n disagree).
+    std::vector<std::uint32_t> indices() const {
+        std::size_t set = 0;
+        for (std::uint32_t w = 0; w < keep_words(listed); ++w)
+            set += static_cast<std::size_t>(std::popcount(keep[w]));
+        std::vector<std::uint32_t> j(set);
+        indices(j.data());
+        return j;
+    }
 };
 
 /// Scratch of the passes, kept between steps so that nothing is allocated once warm.
@@ -140,11 +167,14 @@ struct PassWorkspace {
     std::vector<std::array<double, 6>>
         art;  ///< artificial stress R (xx, xy, xz, yy, yz, zz) [m^2/s^2 ... / kg]
     /// Pass 1 -> pass 2: the pairs of each real i within the support, in pair_blocks (one per thread of
-    /// pass 1, in order of i), from pair_off[i] on, pair_n[i] of them. The values do not depend on the
-    /// blocks, so the results do not depend on the thread count.
+    /// pass 1, in order of i): pair_n[i] factors from pair_off[i] on, and its keep bits from keep_off[i] on
+    /// over its list in *list, the list pass 1 was given (it must not change before pass 2). The values do
+    /// not depend on the blocks, so the results do not depend on the thread count.
     std::vector<PairBlock> pair_blocks;
     std::vector<std::uint32_t> pair_off;
+    std::vector<std::uint32_t> keep_off;
     std::vector<std::uint32_t> pair_n;
+    const NeighborList* list = nullptr;
     double h_max = 0.0;  ///< variable h: the largest h of reals and ghosts in the last pass 1 [m]
 
     /// Particle i's pairs, found in the block that holds them.
@@ -152,11 +182,14 @@ struct PassWorkspace {
         const auto b = std::upper_bound(pair_blocks.begin(), pair_blocks.end(), i,
                                         [](std::size_t k, const PairBlock& blk) { return k < blk.i1; });
         const std::size_t o = pair_off[i];
-        return {b->f.empty() ? nullptr : b->f.data() + o, b->f32.empty() ? nullptr : b->f32.data() + o,
-                b->j.data() + o, pair_n[i]};
+        const std::uint32_t s0 = list->offset[i];
+        return {b->f.empty() ? nullptr : b->f.data() + o,
+                b->f32.empty() ? nullptr : b->f32.data() + o,
+                b->keep.data() + keep_off[i],
+                list->index.data() + s0,
+                list->offset[i + 1] - s0,
+                pair_n[i]};
     }
-    /// Writable neighbour indices of i's pairs (for diagnostics that rewire them).
-    std::uint32_t* pair_j_mut(std::size_t i) { return const_cast<std::uint32_t*>(pairs(i).j); }
 };
 
 }  // namespace fragsph

@@ -37,9 +37,12 @@ double force_pair_sum(Particles& P, const SphParams& sp, const PassWorkspace& ws
         for (int c = 0; c < 9; ++c) Li[c] = P.L.c[c][i];
     const double w_dp_inv = ArtStress ? 1.0 / sp.kernel.w(sp.dp) : 0.0;
     const PairSpan pairs = ws.pairs(i);
+    thread_local std::vector<std::uint32_t> pair_j;  // per thread, kept
+    if (pair_j.size() < pairs.n) pair_j.resize(pairs.n);
+    pairs.indices(pair_j.data());
     for (std::uint32_t s = 0; s < pairs.n; ++s) {
         const double f = pairs.factor(s);
-        const std::uint32_t j = pairs.j[s];
+        const std::uint32_t j = pair_j[s];
         const ForceNode& nb = nodes[j];
         const double dx = me.x - nb.x, dy = me.y - nb.y, dz = me.z - nb.z;
         const double gx = dx * f, gy = dy * f, gz = dz * f;
@@ -148,7 +151,9 @@ void gradient_pass(Particles& P, const NeighborList& nl, const SphParams& sp, Pa
     const std::size_t n = P.n_real, nt = P.size();
     ws.records.resize(nt);
     size_scratch(ws.pair_off, n);
+    size_scratch(ws.keep_off, n);
     size_scratch(ws.pair_n, n);
+    ws.list = &nl;
     if (sp.variable_h)
         ws.h_max = *std::max_element(P.h.begin(), P.h.begin() + static_cast<std::ptrdiff_t>(nt));
 #pragma omp parallel

@@ -321,8 +321,8 @@ MemoryUse Propagator::memory_use() const {
     m.step_start = v0_.heap_bytes() + a0_.heap_bytes() + S0_.heap_bytes() + dS0_.heap_bytes() +
                    heap_bytes(rho0_, e0_, drho0_, de0_, epsp0_, pw_, pw_eps_, h0_, dh0_);
     m.neighbor_lists = nl_.heap_bytes();
-    m.pair_data = heap_bytes(ws_.pair_off, ws_.pair_n, ws_.pair_blocks);
-    for (const PairBlock& b : ws_.pair_blocks) m.pair_data += heap_bytes(b.f, b.f32, b.j);
+    m.pair_data = heap_bytes(ws_.pair_off, ws_.keep_off, ws_.pair_n, ws_.pair_blocks);
+    for (const PairBlock& b : ws_.pair_blocks) m.pair_data += heap_bytes(b.f, b.f32, b.keep);
     m.pass_records = ws_.records.heap_bytes() + heap_bytes(ws_.art);
     m.cell_grid = grid_.heap_bytes();
     m.list_guard = guard_.heap_bytes();

@@ -74,8 +74,9 @@ Particles gradient_pass_at_every_level(Set& s, PassWorkspace& ref_ws) {
         EXPECT_TRUE(same_bits(ws.pair_n, ref_ws.pair_n)) << isa_name(isa);
         for (std::size_t i = 0; i < s.P.n_real; ++i) {
             const PairSpan got = ws.pairs(i), want = ref_ws.pairs(i);
+            const std::vector<std::uint32_t> got_j = got.indices(), want_j = want.indices();
             for (std::uint32_t k = 0; k < got.n; ++k) {
-                EXPECT_TRUE(got.factor(k) == want.factor(k) && got.j[k] == want.j[k])
+                EXPECT_TRUE(got.factor(k) == want.factor(k) && got_j[k] == want_j[k])
                     << isa_name(isa) << " particle " << i;
             }
         }
@@ -105,8 +106,7 @@ std::size_t check_against_plain_pair_loop(const Set& s, const Particles& after, 
             B -= (s.P.mass[j] / s.P.rho[j] * f) * d * d.transpose();
         }
         EXPECT_EQ(ws.pair_n[i], inside.size()) << "particle " << i;
-        for (std::size_t t = 0; t < inside.size() && t < ws.pair_n[i]; ++t)
-            EXPECT_EQ(ws.pairs(i).j[t], inside[t]) << "particle " << i;
+        EXPECT_EQ(ws.pairs(i).indices(), inside) << "particle " << i;
         const Mat3 C = after.corr.get(i);
         if (C != Mat3::Identity()) {
             EXPECT_LT((C.transpose() * B - Mat3::Identity()).norm(), 1e-12) << i;
@@ -170,6 +170,34 @@ TEST(IsaLevels, GradientPassMatchesAPlainPairLoop) {
     EXPECT_GT(skin_pairs, 0u);  // the lists' skin was exercised
 }
 
+// With a contact plane, the pairs of a real and a ghost across it count only while both ends hold: stage 1
+// gathers them (within the support), their factor is 0 and their keep bits are cleared after stage 2, so
+// the pairs are the listed ones with a weighted factor != 0, in list order, at every level.
+TEST(IsaLevels, ContactPairsThatLetGoAreDroppedFromThePairs) {
+    Set s = jittered_sphere(KernelKind::CubicSpline, true);
+    const Kernel& k = s.sp.kernel;
+    const std::size_t n = s.P.n_real;
+    const auto holds = [&](std::size_t j) { return s.P.released[j] == 0; };
+    const auto weight = [&](std::size_t i, std::size_t j) {
+        if (j < n || !s.P.ghost_contact[j - n]) return 1.0;
+        return holds(i) && holds(s.P.ghost_src[j - n]) ? 1.0 : 0.0;
+    };
+    for (Isa isa : supported_isas()) {
+        PassWorkspace ws;
+        const Particles before = s.P;
+        gradient_pass(s.P, s.nl, s.sp, ws, isa);
+        const Particles after = s.P;
+        s.P = before;
+        const std::size_t let_go = check_against_plain_pair_loop(
+            s, after, ws,
+            [&](std::size_t i, std::size_t j, const Vec3& d) {
+                return weight(i, j) * k.grad_factor(d.squaredNorm());
+            },
+            [&](const Vec3& d) { return k.grad_factor(d.squaredNorm()) != 0.0; });
+        EXPECT_GT(let_go, 0u) << isa_name(isa);  // pairs within the support whose bits were cleared
+    }
+}
+
 // Variable h (SphParams::variable_h, each pair at its mean h) at every level: the same bits, and stage 1
 // keeps exactly the listed pairs within their own support |r_ij| < h_i + h_j, not those within twice the
 // largest h the lists are built for (GradientNode::aux), with B summed from grad W at h_ij; pass 2 gives
@@ -220,8 +248,9 @@ TEST(IsaLevels, ForcePassGivesTheSameBitsAtEveryLevelAndThePairLoopValues) {
         double heat = 0.0, mu_max = 0.0;
         const Mat3 Ti = s.P.T.get(i);
         const PairSpan pr = ws.pairs(i);
+        const std::vector<std::uint32_t> pr_j = pr.indices();
         for (std::uint32_t t = 0; t < pr.n; ++t) {
-            const std::uint32_t j = pr.j[t];
+            const std::uint32_t j = pr_j[t];
             const Vec3 d = s.P.r.get(i) - s.P.r.get(j), dv = s.P.v.get(i) - s.P.v.get(j);
             const Vec3 g = pr.factor(t) * d;
             const Vec3 term = s.P.mass[j] / s.P.rho[j] * (Ti + s.P.T.get(j)) * g;
@@ -274,8 +303,8 @@ TEST(IsaLevels, SinglePrecisionPairsAreTheRoundedFactorsAtEveryLevel) {
         const PairSpan ps = ws_s.pairs(i), pd = ws_d.pairs(i);
         ASSERT_EQ(ps.f, nullptr);
         ASSERT_NE(ps.f32, nullptr);
+        ASSERT_EQ(ps.indices(), pd.indices()) << "particle " << i;
         for (std::uint32_t k = 0; k < ps.n; ++k) {
-            ASSERT_EQ(ps.j[k], pd.j[k]) << "particle " << i;
             ASSERT_EQ(ps.f32[k], static_cast<float>(pd.f[k])) << "particle " << i;
             rounded += ps.factor(k) != pd.f[k] ? 1 : 0;
         }
@@ -287,12 +316,13 @@ TEST(IsaLevels, SinglePrecisionPairsAreTheRoundedFactorsAtEveryLevel) {
     double worst = 0.0;
     for (std::size_t i = 0; i < s.P.n_real; ++i) {
         const PairSpan pd = ws_d.pairs(i);
+        const std::vector<std::uint32_t> pd_j = pd.indices();
         // Sum of the pair terms' magnitudes: |V_j (T_i + T_j) g_ij| / rho_i and |m_j Pi_ij g_ij|.
         const double h = s.sp.kernel.h, eta2 = s.sp.av_eta * s.sp.av_eta * h * h;
         double scale = 0.0;
         const Mat3 Ti = s.P.T.get(i);
         for (std::uint32_t t = 0; t < pd.n; ++t) {
-            const std::uint32_t j = pd.j[t];
+            const std::uint32_t j = pd_j[t];
             const Vec3 d = s.P.r.get(i) - s.P.r.get(j), dv = s.P.v.get(i) - s.P.v.get(j);
             const Vec3 g = pd.f[t] * d;
             scale += (s.P.mass[j] / s.P.rho[j] * (Ti + s.P.T.get(j)) * g).norm() / s.P.rho[i];

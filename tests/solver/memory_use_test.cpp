@@ -79,13 +79,17 @@ TEST(MemoryUse, PropagatorPartsHaveTheSizesOfTheirArrays) {
     const NeighborList& nl = prop.neighbors();
     const std::size_t pairs = nl.index.size(), n = P.n_real, nt = P.size();
     ASSERT_GT(P.n_ghost(), 0u);  // the default deck's planes give ghosts: they must be counted too
-    // Pass 1 -> 2 keeps, per pair within the support, a kernel factor (8 B) and an index (4 B), and an
-    // offset and a count per real: less than a factor and an index per listed pair (the skin pairs).
-    std::size_t inside = 0;
-    for (std::size_t i = 0; i < n; ++i) inside += prop.workspace().pair_n[i];
-    EXPECT_GE(m.pair_data, 12 * inside + 8 * n);
-    EXPECT_LT(m.pair_data, 12 * pairs + 8 * n);
+    // Pass 1 -> 2 keeps, per pair within the support, a kernel factor (8 B), and per real its keep bits
+    // (a 64-bit word per 64 listed pairs, begun) and two offsets and a count: less than a factor per listed
+    // pair (the skin pairs) and a lane group of slack.
+    std::size_t inside = 0, words = 0;
+    for (std::size_t i = 0; i < n; ++i)
+        inside += prop.workspace().pair_n[i], words += keep_words(static_cast<std::uint32_t>(nl.count(i)));
+    const std::size_t per_real = 8 * words + 12 * n;
+    EXPECT_GE(m.pair_data, 8 * inside + per_real);
+    EXPECT_LT(m.pair_data, 8 * (pairs + 8) + per_real + 2 * sizeof(PairBlock));
     EXPECT_LT(inside, pairs);
+    EXPECT_LT(words, n * 3);  // the default deck lists 50 to 130 neighbours: two or three words
     // The packed records: 192 B (pass 2's, in whose place pass 1's 64 B were) for every real and ghost.
     EXPECT_EQ(m.pass_records, 192 * nt);
     // The lists: offsets and indices at least (and the threads' regions' room to grow).
