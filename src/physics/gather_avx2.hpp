@@ -154,7 +154,7 @@ template <bool VarH, class FT>
 [[gnu::target("arch=x86-64-v3")]] inline std::uint32_t gather_force(
     const ForceNode* nodes, const ForceNode& me, const std::uint32_t* pj, const FT* pf, std::uint32_t count,
     const avx512::ForceColumns& col, double* hh, double (*su)[8], double (*fs)[8]) {
-    static_assert(sizeof(ForceNode) == 192 && alignof(ForceNode) >= 32, "quarters of 32 aligned bytes");
+    static_assert(sizeof(ForceNode) == 160 && alignof(ForceNode) >= 32, "quarters of 32 aligned bytes");
     const __m256d m[7] = {_mm256_set1_pd(me.x),  _mm256_set1_pd(me.y),  _mm256_set1_pd(me.z),
                           _mm256_set1_pd(me.vx), _mm256_set1_pd(me.vy), _mm256_set1_pd(me.vz),
                           _mm256_set1_pd(me.h)};

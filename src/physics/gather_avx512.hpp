@@ -184,7 +184,7 @@ template <bool VarH, class FT>
 [[gnu::target("arch=x86-64-v4")]] inline std::uint32_t gather_force(
     const ForceNode* nodes, const ForceNode& me, const std::uint32_t* pj, const FT* pf, std::uint32_t count,
     const ForceColumns& col, double* hh, double (*su)[8], double (*fs)[8]) {
-    static_assert(sizeof(ForceNode) == 192, "three 64-byte blocks per record");
+    static_assert(sizeof(ForceNode) == 160 && alignof(ForceNode) == 32, "two 64-byte blocks and a quarter");
     const __m512d mx = _mm512_set1_pd(me.x), my = _mm512_set1_pd(me.y), mz = _mm512_set1_pd(me.z);
     const __m512d mvx = _mm512_set1_pd(me.vx), mvy = _mm512_set1_pd(me.vy), mvz = _mm512_set1_pd(me.vz);
     const __m512d mh = _mm512_set1_pd(me.h), half = _mm512_set1_pd(0.5);
@@ -193,9 +193,9 @@ template <bool VarH, class FT>
     std::uint32_t s = 0;
     for (; s + 8 <= count; s += 8) {
         __m512d n[8], a[8], b[8], c[4];
-        for (int q = 0; q < 8; ++q) n[q] = _mm512_load_pd(&nodes[pj[s + q]].x);
+        for (int q = 0; q < 8; ++q) n[q] = _mm512_loadu_pd(&nodes[pj[s + q]].x);
         transpose8(n, a);  // x y z vx vy vz vol mass
-        for (int q = 0; q < 8; ++q) n[q] = _mm512_load_pd(&nodes[pj[s + q]].rho);
+        for (int q = 0; q < 8; ++q) n[q] = _mm512_loadu_pd(&nodes[pj[s + q]].rho);
         transpose8(n, b);  // rho cs T0 .. T5
         const double* r[8];
         for (int q = 0; q < 8; ++q) r[q] = &nodes[pj[s + q]].T[6];

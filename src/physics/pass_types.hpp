@@ -77,25 +77,28 @@ struct alignas(64) GradientNode {
 };
 
 /// What a neighbour contributes to pass 2: position, velocity, volume, mass [kg], density, sound speed,
-/// T = sigma C [Pa] (row-major), smoothing length [m] (variable h only). Padded to three 64-byte blocks,
-/// which the AVX-512 level loads whole.
-struct alignas(64) ForceNode {
+/// T = sigma C [Pa] (row-major), smoothing length [m] (variable h only). 160 bytes, five 32-byte quarters
+/// (the AVX2 level's aligned loads); the AVX-512 level loads two 64-byte blocks and a quarter, unaligned for
+/// every other record, which never splits a 32-byte half across cache lines.
+struct alignas(32) ForceNode {
     double x, y, z, vx, vy, vz, vol, mass, rho, cs;
     double T[9];
     double h;
-    double pad[4];
 };
 
 /// The neighbour records of both passes in one buffer: pass 1's are not read once pass 2 writes its own (the
 /// constitutive update between them changes neither m nor rho), so pass 2's take their place, 64 B a
-/// particle fewer than two buffers. A pass begins each record's lifetime as it writes it (`put`).
+/// particle fewer than two buffers. A pass begins each record's lifetime as it writes it (`put`). The buffer
+/// is of 64-byte blocks, so pass 1's records (64 B) are aligned to them and pass 2's (160 B) to 32 bytes.
 class PassRecords {
 public:
     /// Room for n records of either kind; the contents are not kept.
-    void resize(std::size_t n) { size_scratch(buf_, n); }
-    /// Writes record j of pass 1, or begins record j of pass 2 for its caller to fill (its pad is left as
-    /// it is: no level reads it); each kind is an array of its own from the buffer's start (pass 1's in its
-    /// first third), whose bytes the other kind reuses.
+    void resize(std::size_t n) {
+        size_scratch(buf_, (n * sizeof(ForceNode) + sizeof(Block) - 1) / sizeof(Block));
+    }
+    /// Writes record j of pass 1, or begins record j of pass 2 for its caller to fill; each kind is an array
+    /// of its own from the buffer's start (pass 1's in its first 64 / 160), whose bytes the other kind
+    /// reuses.
     void put(std::size_t j, const GradientNode& g) { ::new (at(j * sizeof(GradientNode))) GradientNode(g); }
     ForceNode& put_force(std::size_t j) { return *::new (at(j * sizeof(ForceNode))) ForceNode; }
     /// The records as pass 1 and pass 2 read them (each after its own records were written).
@@ -107,11 +110,12 @@ public:
 
 private:
     void* at(std::size_t byte) { return reinterpret_cast<std::byte*>(buf_.data()) + byte; }
-    struct alignas(ForceNode) Slot {
-        std::byte bytes[sizeof(ForceNode)];
+    struct alignas(64) Block {
+        std::byte bytes[64];
     };
-    static_assert(sizeof(GradientNode) <= sizeof(Slot) && alignof(GradientNode) <= alignof(Slot));
-    std::vector<Slot> buf_;
+    static_assert(sizeof(GradientNode) <= sizeof(ForceNode) && alignof(GradientNode) <= alignof(Block) &&
+                  sizeof(ForceNode) % alignof(ForceNode) == 0);
+    std::vector<Block> buf_;
 };
 
 /// The pairs within the support that one thread of pass 1 found for its block [i0, i1) of reals, one

@@ -90,8 +90,9 @@ TEST(MemoryUse, PropagatorPartsHaveTheSizesOfTheirArrays) {
     EXPECT_LT(m.pair_data, 8 * (pairs + 8) + per_real + 2 * sizeof(PairBlock));
     EXPECT_LT(inside, pairs);
     EXPECT_LT(words, n * 3);  // the default deck lists 50 to 130 neighbours: two or three words
-    // The packed records: 192 B (pass 2's, in whose place pass 1's 64 B were) for every real and ghost.
-    EXPECT_EQ(m.pass_records, 192 * nt);
+    // The packed records: 160 B (pass 2's, in whose place pass 1's 64 B were) for every real and ghost, in
+    // blocks of 64 B.
+    EXPECT_EQ(m.pass_records, (160 * nt + 63) / 64 * 64);
     // The lists: offsets and indices at least (and the threads' regions' room to grow).
     EXPECT_GE(m.neighbor_lists, 4 * (n + 1 + pairs));
     EXPECT_GE(m.particles, P.heap_bytes());
