@@ -225,8 +225,10 @@ static void BM_ConstitutiveAndFracture(benchmark::State& st) {
     State& s = state();
     Particles P = s.prop.particles();
     const Material& m = s.cfg.prop.material;
+    PassRecords records;  // where the update writes T
+    records.resize(P.size());
     for (auto _ : st) {
-        constitutive_pass(P, m);
+        constitutive_pass(P, m, false, records);
         for (std::size_t i = 0; i < P.n_real; ++i) {
             const Sym6 trial = P.S.get(i);
             benchmark::DoNotOptimize(

@@ -81,13 +81,14 @@ struct Particles {
     Field cs;        ///< longitudinal sound speed [m/s]
     Field eps_rate;  ///< equivalent plastic strain rate of the last return [1/s]
     MatField corr;   ///< kernel-gradient correction matrix C_i; empty unless keeps_corr
-    /// Whether corr is stored: off without the gradient correction (SphParams::corrected), where C = I and
-    /// T = sigma (72 B a real fewer).
+    /// Whether corr is stored: off without the gradient correction (SphParams::corrected), where C = I
+    /// (72 B a real fewer).
     bool keeps_corr = true;
     /// Whether the ghosts carry L: only the hourglass penalty reads a neighbour's L (SphParams::hourglass).
     bool ghosts_carry_L = true;
     MatField L;  ///< velocity gradient dv_a/dx_b [1/s]
-    MatField T;  ///< sigma C_i, the stress as the force pass contracts it [Pa]
+    // T = sigma C_i, the stress as the force pass contracts it, is not kept here: the constitutive update
+    // writes it straight into pass 2's records (PassRecords::begin_force), the one place it is read.
 
     // --- rates ---
     VecField acc;  ///< dv/dt [m/s^2]
@@ -107,7 +108,7 @@ struct Particles {
     std::size_t heap_bytes() const {
         using fragsph::heap_bytes;
         return r.heap_bytes() + v.heap_bytes() + S.heap_bytes() + hourglass_acc.heap_bytes() +
-               corr.heap_bytes() + L.heap_bytes() + T.heap_bytes() + acc.heap_bytes() + dS.heap_bytes() +
+               corr.heap_bytes() + L.heap_bytes() + acc.heap_bytes() + dS.heap_bytes() +
                ghost_offset.heap_bytes() +
                heap_bytes(mass, rho, e, eps_p, failed, released, p, cs, eps_rate, drho, de, ghost_src,
                           ghost_flip, ghost_contact, h, dh);
@@ -117,17 +118,17 @@ struct Particles {
     /// Resizes every per-particle array to n (reals + ghosts); capacity is kept, so no allocation once warm.
     void resize(std::size_t n) { resize(n, n); }
     /// Sizes the arrays for the n_real reals and ng ghosts after them. Only what the passes read of a
-    /// neighbour (position, velocity, mass, density, h, sound speed, T, the flags, and L if ghosts_carry_L)
-    /// has ghost entries; the reals' own state, rates and scratch (e, S, eps_p, p, eps_rate, C, the rates)
-    /// have n_real: a ghost's pressure is in its T, its energy is never read (30 doubles a ghost fewer, 39
-    /// without the hourglass penalty; one more each with variable h).
+    /// neighbour (position, velocity, mass, density, h, sound speed, the flags, and L if ghosts_carry_L; its
+    /// T is in pass 2's records) has ghost entries; the reals' own state, rates and scratch (e, S, eps_p, p,
+    /// eps_rate, C, the rates) have n_real: a ghost's pressure is in its T, its energy is never read (30
+    /// doubles a ghost fewer, 39 without the hourglass penalty; one more each with variable h).
     void resize_with_ghosts(std::size_t ng) { resize(n_real + ng, n_real); }
 
 private:
     /// n entries in the arrays a ghost has, n_own in the reals' own.
     void resize(std::size_t n, std::size_t n_own) {
         r.resize(n), v.resize(n), mass.resize(n), rho.resize(n), failed.resize(n), released.resize(n);
-        cs.resize(n), L.resize(ghosts_carry_L ? n : n_own), T.resize(n);
+        cs.resize(n), L.resize(ghosts_carry_L ? n : n_own);
         e.resize(n_own), S.resize(n_own), eps_p.resize(n_own), p.resize(n_own), eps_rate.resize(n_own);
         corr.resize(keeps_corr ? n_own : 0), acc.resize(n_own), drho.resize(n_own), de.resize(n_own),
             dS.resize(n_own);

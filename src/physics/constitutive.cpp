@@ -9,7 +9,7 @@ namespace fragsph {
 namespace {
 
 template <class Eos>
-void update(Particles& P, const Material& mat, const Eos& eos, bool density_form) {
+void update(Particles& P, const Material& mat, const Eos& eos, bool density_form, PassRecords& records) {
     const std::size_t n = P.n_real;
     const double G = mat.shear_modulus();
 #pragma omp parallel for schedule(static)
@@ -24,12 +24,14 @@ void update(Particles& P, const Material& mat, const Eos& eos, bool density_form
 
         const Sym6 S = P.S.get(i);
         const Mat3 sigma = to_mat(S) - p * Mat3::Identity();
+        Mat3 T;
         if (density_form)
-            P.T.set(i, sigma * (1.0 / (rho * rho)));
+            T = sigma * (1.0 / (rho * rho));
         else if (P.corr.c[0].empty())
-            P.T.set(i, sigma);  // C = I (Particles::keeps_corr)
+            T = sigma;  // C = I (Particles::keeps_corr)
         else
-            P.T.set(i, sigma * P.corr.get(i));
+            T = sigma * P.corr.get(i);
+        put_stress(records, i, T);
 
         const Mat3 L = P.L.get(i);
         const Mat3 D = 0.5 * (L + L.transpose());
@@ -49,11 +51,16 @@ void update(Particles& P, const Material& mat, const Eos& eos, bool density_form
 
 }  // namespace
 
-void constitutive_pass(Particles& P, const Material& mat, bool density_form) {
+void constitutive_pass(Particles& P, const Material& mat, bool density_form, PassRecords& records) {
     if (mat.eos_kind == EosKind::MieGruneisen)
-        update(P, mat, mat.mg, density_form);
+        update(P, mat, mat.mg, density_form, records);
     else
-        update(P, mat, mat.linear, density_form);
+        update(P, mat, mat.linear, density_form, records);
+}
+
+void put_stress(PassRecords& records, std::size_t i, const Mat3& T) {
+    double* Ti = records.begin_force(i).T;
+    for (int c = 0; c < 9; ++c) Ti[c] = T(c / 3, c % 3);
 }
 
 double particle_pressure(const Material& mat, double rho, double e, bool failed) {

@@ -98,9 +98,15 @@ public:
     }
     /// Writes record j of pass 1, or begins record j of pass 2 for its caller to fill; each kind is an array
     /// of its own from the buffer's start (pass 1's in its first 64 / 160), whose bytes the other kind
-    /// reuses.
+    /// reuses. Pass 2's records are begun once pass 1 is done, by the constitutive update (the reals' T)
+    /// and the ghosts' sync (theirs), and force_pass fills in the rest (force_mut).
     void put(std::size_t j, const GradientNode& g) { ::new (at(j * sizeof(GradientNode))) GradientNode(g); }
-    ForceNode& put_force(std::size_t j) { return *::new (at(j * sizeof(ForceNode))) ForceNode; }
+    ForceNode& begin_force(std::size_t j) { return *::new (at(j * sizeof(ForceNode))) ForceNode; }
+    ForceNode& force_mut(std::size_t j) {
+        return *std::launder(reinterpret_cast<ForceNode*>(at(j * sizeof(ForceNode))));
+    }
+    /// Records for n particles (reals and ghosts) fit.
+    bool holds(std::size_t n) const { return buf_.size() * sizeof(Block) >= n * sizeof(ForceNode); }
     /// The records as pass 1 and pass 2 read them (each after its own records were written).
     const GradientNode* grad() const {
         return std::launder(reinterpret_cast<const GradientNode*>(buf_.data()));

@@ -11,6 +11,7 @@
 #include <Eigen/Eigenvalues>
 #include <algorithm>
 #include <cmath>
+#include <stdexcept>
 #include <tuple>
 
 namespace fragsph {
@@ -181,7 +182,8 @@ void force_pass(Particles& P, const SphParams& sp, PassWorkspace& ws, Field& mu_
 void force_pass(Particles& P, const SphParams& sp, PassWorkspace& ws, Field& mu_max, double penalty_step,
                 Isa isa) {
     const std::size_t n = P.n_real, nt = P.size();
-    ws.records.resize(nt);  // pass 1's records are not read any more: pass 2's take their place
+    // Pass 2's records took pass 1's place as the constitutive update and the ghosts' sync wrote their T.
+    if (!ws.records.holds(nt)) throw std::logic_error("force_pass: no pass-2 records (run pass 1 first)");
     if (sp.art_stress > 0.0) size_scratch(ws.art, nt);
     mu_max.resize(n);
     if (sp.hourglass > 0.0 && P.hourglass_acc.x.size() != n) P.hourglass_acc.resize(n);  // zero at the start
@@ -192,11 +194,10 @@ void force_pass(Particles& P, const SphParams& sp, PassWorkspace& ws, Field& mu_
             // The weight as pass 1 formed it (its records are overwritten here): neither m nor rho has
             // changed since.
             const double vol = pair_weight(P, sp, j);
-            ForceNode& fn = ws.records.put_force(j);
+            ForceNode& fn = ws.records.force_mut(j);  // its T is there
             fn.x = P.r.x[j], fn.y = P.r.y[j], fn.z = P.r.z[j];
             fn.vx = P.v.x[j], fn.vy = P.v.y[j], fn.vz = P.v.z[j];
             fn.vol = vol, fn.mass = P.mass[j], fn.rho = P.rho[j], fn.cs = P.cs[j];
-            for (int c = 0; c < 9; ++c) fn.T[c] = P.T.c[c][j];
             fn.h = sp.variable_h ? P.h[j] : sp.kernel.h;
         }
         if (sp.art_stress > 0.0) {

@@ -40,10 +40,11 @@ void gradient_pass(Particles& P, const NeighborList& nl, const SphParams& sp, Pa
 void gradient_pass(Particles& P, const NeighborList& nl, const SphParams& sp, PassWorkspace& ws, Isa isa);
 
 /// Pass 2: fills P.acc and adds the viscous heating to P.de of the real particles; mu_max[i] receives
-/// max_j |mu_ij| [m/s] for the viscous time-step limit. Reads P.T, P.cs, P.rho, P.v of reals and ghosts and
-/// the pairs of pass 1 on the same positions (so it needs no neighbour list). With sp.hourglass > 0 it also
-/// adds xi G dt times the penalty sum to P.hourglass_acc (G the shear modulus, dt the step being taken:
-/// penalty_step = xi G dt) and adds P.hourglass_acc to P.acc; it then reads P.L of the ghosts too
+/// max_j |mu_ij| [m/s] for the viscous time-step limit. Reads T from the pass-2 records the constitutive
+/// update and the ghosts' sync began (constitutive_pass, sync_ghosts), P.cs, P.rho, P.v of reals and ghosts,
+/// and the pairs of pass 1 on the same positions (through the list pass 1 was given). With sp.hourglass > 0
+/// it also adds xi G dt times the penalty sum to P.hourglass_acc (G the shear modulus, dt the step being
+/// taken: penalty_step = xi G dt) and adds P.hourglass_acc to P.acc; it then reads P.L of the ghosts too
 /// (sync_ghosts with the gradient). Without artificial stress and penalty it runs at the best instruction-set
 /// level; the overload with isa runs a given level (every level gives the same bits).
 void force_pass(Particles& P, const SphParams& sp, PassWorkspace& ws, Field& mu_max,

@@ -83,11 +83,13 @@ void update_ghosts(Particles& P) {
     });
 }
 
-void sync_ghosts(Particles& P, bool velocity_gradient) {
+void sync_ghosts(Particles& P, PassRecords& records, bool velocity_gradient) {
     for_each_ghost(P, [&](std::size_t, std::size_t g, std::size_t s, unsigned flip) {
+        const double* Ts = records.force_mut(s).T;
+        double* Tg = records.begin_force(g).T;
         for (int c = 0; c < 9; ++c) {
             const double sign = mirror_sign(flip, c / 3, c % 3);
-            P.T.c[c][g] = sign * P.T.c[c][s];
+            Tg[c] = sign * Ts[c];
             if (velocity_gradient) P.L.c[c][g] = sign * P.L.c[c][s];  // dv_a/dx_b flips as s_a s_b
         }
         P.cs[g] = P.cs[s];
@@ -146,7 +148,6 @@ void reflect(Particles& P, std::size_t i, int a, double position) {
         const double sign = mirror_sign(flip, c / 3, c % 3);
         if (!P.corr.c[c].empty()) P.corr.c[c][i] *= sign;
         P.L.c[c][i] *= sign;
-        P.T.c[c][i] *= sign;
     }
 }
 }  // namespace

@@ -14,6 +14,7 @@
 #include <vector>
 
 #include "core/particles.hpp"
+#include "physics/pass_types.hpp"
 
 namespace fragsph {
 
@@ -37,9 +38,10 @@ void build_ghosts(Particles& P, const std::vector<SymmetryPlane>& planes, double
 /// ghost set: valid while no particle has moved more than the reach margin since build_ghosts.
 void update_ghosts(Particles& P);
 
-/// Copies to every ghost the fields the force pass reads after the material update (T = sigma C, sound
-/// speed, failure flag), mirrored; with velocity_gradient also L (for the hourglass penalty).
-void sync_ghosts(Particles& P, bool velocity_gradient = false);
+/// Copies to every ghost the fields the force pass reads after the material update (sound speed, failure
+/// flag, and T = sigma C, which begins the ghost's pass-2 record in `records` from its source's), mirrored;
+/// with velocity_gradient also L (for the hourglass penalty).
+void sync_ghosts(Particles& P, PassRecords& records, bool velocity_gradient = false);
 
 /// The side of each plane the body lies on (+1 above, -1 below its position), from the centroid of the
 /// reals; 0 for a plane through the centroid (no side: such a plane reflects nothing).
@@ -47,8 +49,9 @@ std::vector<int> body_sides(const Particles& P, const std::vector<SymmetryPlane>
 
 /// Moves every real that has crossed a plane (it stands for its twin across it) back to the body's side as
 /// that twin: r_a -> 2 position - r_a, the a components of v, acc and the hourglass acceleration negated, and
-/// S, dS, corr, L and T mirrored as P X P. Exact by the mirror symmetry the planes express; it keeps every
-/// particle within reach of its ghosts. Returns the number of reflections (the lists must then be rebuilt).
+/// S, dS, corr and L mirrored as P X P (T is formed again before it is read). Exact by the mirror symmetry
+/// the planes express; it keeps every particle within reach of its ghosts. Returns the number of reflections
+/// (the lists must then be rebuilt).
 std::size_t reflect_crossed(Particles& P, const std::vector<SymmetryPlane>& planes,
                             const std::vector<int>& sides);
 

@@ -9,7 +9,7 @@
 namespace fragsph {
 
 namespace {
-constexpr char kMagic[] = "fragsph checkpoint 2\n";  // 2: the second settle rule's state
+constexpr char kMagic[] = "fragsph checkpoint 3\n";  // 2: the second settle rule's state; 3: no T
 
 /// Calls f on every per-particle array a checkpoint holds, in file order (fields that are empty when
 /// unused, such as h, stay empty).
@@ -20,7 +20,7 @@ void for_each_array(P& p, F&& f) {
         f(*s);
     for (auto* s : {&p.S, &p.dS})
         for (auto& c : s->c) f(c);
-    for (auto* m : {&p.corr, &p.L, &p.T})
+    for (auto* m : {&p.corr, &p.L})
         for (auto& c : m->c) f(c);
     f(p.failed), f(p.released);
 }

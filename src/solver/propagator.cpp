@@ -111,8 +111,8 @@ void Propagator::evaluate(double step_dt) {
     }
     {
         auto s = timers_.scope(Phase::Constitutive);
-        constitutive_pass(P_, cfg_.material, cfg_.sph.density_form);
-        sync_ghosts(P_, cfg_.sph.hourglass > 0.0);
+        constitutive_pass(P_, cfg_.material, cfg_.sph.density_form, ws_.records);
+        sync_ghosts(P_, ws_.records, cfg_.sph.hourglass > 0.0);
     }
     {
         auto s = timers_.scope(Phase::ForcePass);

@@ -9,6 +9,7 @@
 #include "core/body.hpp"
 #include "core/cell_grid.hpp"
 #include "core/neighbor_list.hpp"
+#include "physics/constitutive.hpp"
 #include "physics/sph_passes.hpp"
 #include "solver/initial_state.hpp"
 #include "support/deck_run.hpp"
@@ -33,11 +34,13 @@ struct PenaltySetup {
         CellGrid g;
         g.build(P.r.x, P.r.y, P.r.z, sp.kernel.support());
         nl.build(P, g, sp.kernel.support());
-        for (std::size_t i = 0; i < P.n_real; ++i) P.cs[i] = 5000.0;  // T = 0: only the penalty acts
+        for (std::size_t i = 0; i < P.n_real; ++i) P.cs[i] = 5000.0;
     }
     /// One pass 1 + pass 2 with penalty_step = step (xi G dt).
     void evaluate(double step) {
         gradient_pass(P, nl, sp, ws);
+        for (std::size_t i = 0; i < P.n_real; ++i)
+            put_stress(ws.records, i, Mat3::Zero());  // only the penalty
         force_pass(P, sp, ws, mu, step);
     }
 };

@@ -15,6 +15,7 @@
 #include "core/cell_grid.hpp"
 #include "core/isa.hpp"
 #include "core/neighbor_list.hpp"
+#include "physics/constitutive.hpp"
 #include "physics/sph_passes.hpp"
 #include "physics/symmetry_planes.hpp"
 #include "solver/initial_state.hpp"
@@ -27,6 +28,7 @@ struct Set {
     Particles P;
     NeighborList nl;
     SphParams sp;
+    std::vector<Mat3> T;  ///< the reals' T for pass 2 (random_stress), written to its records by put_stress
 };
 /// With `contact`, a contact plane just below the sphere and its ghosts, with every third real let go of
 /// it (Particles::released), so that pass 1's contact weights take all their values.
@@ -117,15 +119,24 @@ std::size_t check_against_plain_pair_loop(const Set& s, const Particles& after, 
 /// Random stresses T and sound speeds for pass 2.
 void random_stress(Set& s, std::uint64_t seed) {
     std::mt19937_64 rng(seed);
+    s.T.clear();
     std::uniform_real_distribution<double> u(-1.0, 1.0);
     for (std::size_t i = 0; i < s.P.n_real; ++i) {
-        for (int c = 0; c < 9; ++c) s.P.T.c[c][i] = 1e8 * u(rng);
+        Mat3 T;
+        for (int c = 0; c < 9; ++c) T(c / 3, c % 3) = 1e8 * u(rng);
+        s.T.push_back(T);
         s.P.cs[i] = 5000.0 + 500.0 * u(rng);
     }
 }
 /// Pass 2 at the baseline level (returned: the particles after it, with mu_max), then at every level this
 /// CPU runs, each expected to give the same bits in acc, de and mu_max.
+/// Begins the pass-2 records of ws (after pass 1) with the set's T, as the constitutive update does.
+void put_set_stress(const Set& s, PassWorkspace& ws) {
+    EXPECT_EQ(s.P.n_ghost(), 0u);  // the force-pass sets have no ghosts
+    for (std::size_t i = 0; i < s.P.n_real; ++i) put_stress(ws.records, i, s.T[i]);
+}
 std::pair<Particles, Field> force_pass_at_every_level(Set& s, PassWorkspace& ws) {
+    put_set_stress(s, ws);
     Field mu_ref, mu;
     std::fill(s.P.de.begin(), s.P.de.end(), 0.0);
     force_pass(s.P, s.sp, ws, mu_ref, 0.0, Isa::Baseline);
@@ -246,14 +257,14 @@ TEST(IsaLevels, ForcePassGivesTheSameBitsAtEveryLevelAndThePairLoopValues) {
     for (std::size_t i = 0; i < s.P.n_real; ++i) {
         Vec3 fs = Vec3::Zero(), fv = Vec3::Zero(), scale = Vec3::Zero();
         double heat = 0.0, mu_max = 0.0;
-        const Mat3 Ti = s.P.T.get(i);
+        const Mat3 Ti = s.T[i];
         const PairSpan pr = ws.pairs(i);
         const std::vector<std::uint32_t> pr_j = pr.indices();
         for (std::uint32_t t = 0; t < pr.n; ++t) {
             const std::uint32_t j = pr_j[t];
             const Vec3 d = s.P.r.get(i) - s.P.r.get(j), dv = s.P.v.get(i) - s.P.v.get(j);
             const Vec3 g = pr.factor(t) * d;
-            const Vec3 term = s.P.mass[j] / s.P.rho[j] * (Ti + s.P.T.get(j)) * g;
+            const Vec3 term = s.P.mass[j] / s.P.rho[j] * (Ti + s.T[j]) * g;
             fs += term, scale += term.cwiseAbs();
             if (dv.dot(d) < 0.0) {
                 ++approaching;
@@ -286,6 +297,7 @@ TEST(IsaLevels, SinglePrecisionPairsAreTheRoundedFactorsAtEveryLevel) {
     const Particles after_d = s.P;
     Field mu_d;
     std::fill(s.P.de.begin(), s.P.de.end(), 0.0);
+    put_set_stress(s, ws_d);
     force_pass(s.P, s.sp, ws_d, mu_d, 0.0, Isa::Baseline);
     const Particles force_d = s.P;
 
@@ -320,12 +332,12 @@ TEST(IsaLevels, SinglePrecisionPairsAreTheRoundedFactorsAtEveryLevel) {
         // Sum of the pair terms' magnitudes: |V_j (T_i + T_j) g_ij| / rho_i and |m_j Pi_ij g_ij|.
         const double h = s.sp.kernel.h, eta2 = s.sp.av_eta * s.sp.av_eta * h * h;
         double scale = 0.0;
-        const Mat3 Ti = s.P.T.get(i);
+        const Mat3 Ti = s.T[i];
         for (std::uint32_t t = 0; t < pd.n; ++t) {
             const std::uint32_t j = pd_j[t];
             const Vec3 d = s.P.r.get(i) - s.P.r.get(j), dv = s.P.v.get(i) - s.P.v.get(j);
             const Vec3 g = pd.f[t] * d;
-            scale += (s.P.mass[j] / s.P.rho[j] * (Ti + s.P.T.get(j)) * g).norm() / s.P.rho[i];
+            scale += (s.P.mass[j] / s.P.rho[j] * (Ti + s.T[j]) * g).norm() / s.P.rho[i];
             const double mu = h * dv.dot(d) / (d.squaredNorm() + eta2);
             const double Pi = (-s.sp.av_alpha * 0.5 * (s.P.cs[i] + s.P.cs[j]) * mu + s.sp.av_beta * mu * mu) /
                               (0.5 * (s.P.rho[i] + s.P.rho[j]));

@@ -6,6 +6,7 @@
 #include "core/body.hpp"
 #include "core/cell_grid.hpp"
 #include "core/neighbor_list.hpp"
+#include "physics/constitutive.hpp"
 #include "physics/sph_passes.hpp"
 #include "solver/initial_state.hpp"
 #include "support/deck_run.hpp"
@@ -66,7 +67,7 @@ TEST(ForcePass, UniformStressGivesNoInteriorForce) {
     Mat3 sigma;
     sigma << -1e9, 2e8, 0, 2e8, -1e9, 0, 0, 0, -1e9;
     for (std::size_t i = 0; i < s.P.n_real; ++i) {
-        s.P.T.set(i, sigma * s.P.corr.get(i));
+        put_stress(s.ws.records, i, sigma * s.P.corr.get(i));
         s.P.cs[i] = 5000.0;
         s.P.de[i] = 0.0;
     }

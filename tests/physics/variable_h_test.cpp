@@ -11,6 +11,7 @@
 #include "core/cell_grid.hpp"
 #include "core/kernel.hpp"
 #include "core/neighbor_list.hpp"
+#include "physics/constitutive.hpp"
 #include "physics/sph_passes.hpp"
 #include "solver/initial_state.hpp"
 
@@ -66,7 +67,8 @@ TEST_P(VariableHMomentum, PairForcesSumToZero) {
         Mat3 sigma;
         sigma << 1e9 * wiggle(i, 4), 2e8 * wiggle(i, 5), 0, 2e8 * wiggle(i, 5), -1e9, 3e8 * wiggle(i, 6), 0,
             3e8 * wiggle(i, 6), 5e8 * wiggle(i, 7);
-        P.T.set(i, sp.density_form ? Mat3(sigma / (P.rho[i] * P.rho[i])) : Mat3(sigma * P.corr.get(i)));
+        put_stress(ws.records, i,
+                   sp.density_form ? Mat3(sigma / (P.rho[i] * P.rho[i])) : Mat3(sigma * P.corr.get(i)));
         P.cs[i] = 5000.0;
         P.de[i] = 0.0;
     }

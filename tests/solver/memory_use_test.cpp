@@ -15,27 +15,28 @@
 using namespace fragsph;
 
 TEST(MemoryUse, ParticlesCountEveryFieldOnce) {
-    // particles.hpp by hand: r 3, v 3, mass, rho, e, S 6, eps_p, p, cs, eps_rate, corr 9, L 9, T 9, acc 3,
-    // drho, de, dS 6 = 57 doubles, and the failed and released flags (1 byte each).
+    // particles.hpp by hand: r 3, v 3, mass, rho, e, S 6, eps_p, p, cs, eps_rate, corr 9, L 9, acc 3, drho,
+    // de, dS 6 = 48 doubles, and the failed and released flags (1 byte each).
     Particles P;
     P.resize(100);
-    EXPECT_EQ(P.heap_bytes(), 100u * (57u * 8u + 2u));
+    EXPECT_EQ(P.heap_bytes(), 100u * (48u * 8u + 2u));
     // Ghost bookkeeping of 10 ghosts: source (4 B), flip and contact (1 B each), offset (3 doubles).
     P.ghost_src.resize(10), P.ghost_flip.resize(10), P.ghost_contact.resize(10), P.ghost_offset.resize(10);
-    EXPECT_EQ(P.heap_bytes(), 100u * (57u * 8u + 2u) + 10u * (4u + 1u + 1u + 24u));
+    EXPECT_EQ(P.heap_bytes(), 100u * (48u * 8u + 2u) + 10u * (4u + 1u + 1u + 24u));
 }
 
-// A ghost has only what the passes read of a neighbour: r 3, v 3, mass, rho, cs, L 9, T 9 = 27 doubles and
-// the two flags; the reals' own state, rates and scratch (30 doubles) stay at n_real.
+// A ghost has only what the passes read of a neighbour: r 3, v 3, mass, rho, cs, L 9 = 18 doubles and the
+// two flags (its T is in pass 2's records); the reals' own state, rates and scratch (30 doubles) stay at
+// n_real.
 TEST(MemoryUse, GhostsHaveOnlyTheFieldsOfANeighbour) {
     Particles P;
     P.resize(100);
     P.n_real = 100;
     P.resize_with_ghosts(10);
     EXPECT_EQ(P.size(), 110u);
-    EXPECT_EQ(P.heap_bytes(), 100u * (57u * 8u + 2u) + 10u * (27u * 8u + 2u));
+    EXPECT_EQ(P.heap_bytes(), 100u * (48u * 8u + 2u) + 10u * (18u * 8u + 2u));
     EXPECT_EQ(P.e.size(), 100u);
-    EXPECT_EQ(P.T.c[8].size(), 110u);
+    EXPECT_EQ(P.cs.size(), 110u);
     P.h.resize(100), P.dh.resize(100);  // variable h: h for every neighbour, dh/dt for the reals
     P.resize_with_ghosts(20);
     EXPECT_EQ(P.h.size(), 120u);
@@ -43,7 +44,7 @@ TEST(MemoryUse, GhostsHaveOnlyTheFieldsOfANeighbour) {
     P.ghosts_carry_L = false;  // without the hourglass penalty no pass reads a neighbour's L
     P.resize_with_ghosts(20);
     EXPECT_EQ(P.L.c[0].size(), 100u);
-    EXPECT_EQ(P.heap_bytes(), 100u * (59u * 8u + 2u) + 20u * (19u * 8u + 2u));  // with h and dh
+    EXPECT_EQ(P.heap_bytes(), 100u * (50u * 8u + 2u) + 20u * (10u * 8u + 2u));  // with h and dh
 }
 
 // Without the gradient correction C = I is not stored (Particles::keeps_corr): T = sigma. Whether that
@@ -57,7 +58,6 @@ TEST(MemoryUse, WithoutTheCorrectionNoCorrectionMatrixIsStored) {
         prop.step();
         const Particles& P = prop.particles();
         EXPECT_EQ(P.corr.c[4].size(), std::string(corr) == "true" ? P.n_real : 0u) << corr;
-        EXPECT_EQ(P.T.c[4].size(), P.size()) << corr;
     }
 }
 
