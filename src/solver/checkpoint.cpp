@@ -5,6 +5,7 @@
 #include <cstring>
 #include <fstream>
 #include <sstream>
+#include <string_view>
 
 namespace fragsph {
 
@@ -74,8 +75,16 @@ public:
         return c;
     }
     void skip_magic() {
-        if (data_.compare(0, sizeof(kMagic) - 1, kMagic) != 0)
+        if (data_.compare(0, sizeof(kMagic) - 1, kMagic) != 0) {
+            constexpr std::string_view kName = "fragsph checkpoint ";
+            if (data_.compare(0, kName.size(), kName) == 0)  // another format: say which, and what to do
+                throw CheckpointError(path_ + ": checkpoint format " +
+                                      data_.substr(kName.size(), data_.find('\n') - kName.size()) +
+                                      ", this build reads format " +
+                                      std::string(kMagic + kName.size(), sizeof(kMagic) - 2 - kName.size()) +
+                                      ": run it again without resuming, or with the build that wrote it");
             throw CheckpointError(path_ + ": not a fragsph checkpoint");
+        }
         at_ = sizeof(kMagic) - 1;
     }
     bool done() const { return at_ == data_.size(); }

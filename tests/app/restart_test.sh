@@ -40,6 +40,15 @@ set +e
 set -e
 [ "$rc" = 2 ] && grep -q "no checkpoint.bin there" "$d/err" || fail "resume without a checkpoint: exit $rc $(cat "$d/err")"
 echo "resume without a checkpoint: exit 2"
+mkdir -p "$d/old"
+cp "$d/corrected/resolved.toml" "$d/old/"
+printf 'fragsph checkpoint 2\nbytes of an older format' > "$d/old/checkpoint.bin"
+set +e
+"$bin" run --resume "$d/old" 2> "$d/err"; rc=$?
+set -e
+[ "$rc" = 2 ] && grep -q "checkpoint format 2, this build reads format 3" "$d/err" \
+  || fail "resume from another checkpoint format: exit $rc $(cat "$d/err")"
+echo "resume from another checkpoint format: exit 2, $(cat "$d/err")"
 # SIGTERM: the run writes a checkpoint at the step it stops at, and --resume finishes it. (Bit for bit only
 # from the periodic checkpoints: the lists are rebuilt after each checkpoint, and the interrupted run's
 # falls on a step where the uninterrupted run kept its lists, so the pair sums differ at round-off.)
