@@ -29,7 +29,7 @@ namespace fragsph::avx2 {
 /// As avx512::gather_pairs, for the first (count / 4) * 4 listed neighbours. PairSupport (variable h
 /// without contact planes, where GradientNode::aux holds h): a pair is kept within its own support,
 /// r2 <= (h_i + h_j)^2 (1 + 1e-9), as the scalar loop keeps it, not within skip_r2.
-template <bool Contact, bool PairSupport = false>
+template <bool Contact, bool PairSupport, bool Indices>
 [[gnu::target("arch=x86-64-v3")]] inline std::uint32_t gather_pairs(
     const GradientNode* nodes, const GradientNode& me, const std::uint32_t* idx, std::uint32_t count,
     double skip_r2, const avx512::PairColumns& col, std::uint32_t* pj, std::uint32_t m, std::uint64_t* bits) {
@@ -66,7 +66,9 @@ template <bool Contact, bool PairSupport = false>
             const __m256d held = _mm256_cmp_pd(b[3], two, _CMP_GE_OQ);
             put_kept(col.cw + m, order, _mm256_blendv_pd(_mm256_mul_pd(b[3], mc2), one, held));
         }
-        m += put_kept(pj + m, keep, _mm_loadu_si128(reinterpret_cast<const __m128i*>(idx + s)));
+        if constexpr (Indices)
+            put_kept(pj + m, keep, _mm_loadu_si128(reinterpret_cast<const __m128i*>(idx + s)));
+        m += static_cast<std::uint32_t>(std::popcount(static_cast<unsigned>(keep)));
         bits[s / 64] |= static_cast<std::uint64_t>(keep) << (s % 64);  // s is a multiple of 4
     }
     return m;

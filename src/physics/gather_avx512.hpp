@@ -74,7 +74,8 @@ struct PairColumns {
 /// group reads `me` in its idle lanes and keeps none of them.
 /// PairSupport (variable h without contact planes, where GradientNode::aux holds h): a pair is kept within
 /// its own support, r2 <= (h_i + h_j)^2 (1 + 1e-9), as the scalar loop keeps it, not within skip_r2.
-template <bool Contact, bool PairSupport = false>
+/// Indices: the indices are written (only variable h reads them, for h_j); without it pj is not touched.
+template <bool Contact, bool PairSupport, bool Indices>
 [[gnu::target("arch=x86-64-v4")]] inline std::uint32_t gather_pairs(
     const GradientNode* nodes, const GradientNode& me, const std::uint32_t* idx, std::uint32_t count,
     double skip_r2, const PairColumns& col, std::uint32_t* pj, std::uint32_t m, std::uint64_t* bits) {
@@ -114,8 +115,10 @@ template <bool Contact, bool PairSupport = false>
             const __mmask8 held = _mm512_cmp_pd_mask(c[7], two, _CMP_GE_OQ);
             put_kept(col.cw + m, keep, _mm512_mask_blend_pd(held, _mm512_mul_pd(c[7], mc2), one));
         }
-        const __m256i j = _mm256_maskz_loadu_epi32(live, idx + s);
-        _mm256_storeu_si256(reinterpret_cast<__m256i*>(pj + m), _mm256_maskz_compress_epi32(keep, j));
+        if constexpr (Indices) {
+            const __m256i j = _mm256_maskz_loadu_epi32(live, idx + s);
+            _mm256_storeu_si256(reinterpret_cast<__m256i*>(pj + m), _mm256_maskz_compress_epi32(keep, j));
+        }
         m += static_cast<std::uint32_t>(std::popcount(static_cast<unsigned>(keep)));
         reinterpret_cast<unsigned char*>(bits)[s / 8] = keep;  // the group's bits are byte s / 8 (x86)
     }

@@ -79,8 +79,8 @@ template <bool Contact, KernelKind K, int Level, bool VarH, bool Single, bool Co
     const std::uint32_t s0 = nl.offset[i], s1 = nl.offset[i + 1];
     const std::size_t cap = s1 - s0 + lanes::kLanes;
     if (scr.cols.size() < kFields * cap) scr.cols.resize(kFields * cap);
-    if (scr.j.size() < cap) scr.j.resize(cap);
-    std::uint32_t* J = scr.j.data();  // the gathered pairs' indices
+    if (VarH && scr.j.size() < cap) scr.j.resize(cap);
+    std::uint32_t* J = scr.j.data();  // the gathered pairs' indices: gathered only for h_j (variable h)
     // The keep bits of i's list, in the pair block: stage 1 sets those of the pairs it gathers, and those
     // whose factor turns out 0 are cleared after stage 2.
     const std::uint32_t words = keep_words(s1 - s0);
@@ -95,12 +95,13 @@ template <bool Contact, KernelKind K, int Level, bool VarH, bool Single, bool Co
 #if FRAGSPH_ISA_LEVELS
     if constexpr (Level == 4) {
         const avx512::PairColumns col{X, Y, Z, U, V, W, VOL, R2, CW};
-        m = avx512::gather_pairs<Contact, PairSupport>(nodes, me, idx + s0, s1 - s0, skip_r2, col, J, 0,
-                                                       bits);
+        m = avx512::gather_pairs<Contact, PairSupport, VarH>(nodes, me, idx + s0, s1 - s0, skip_r2, col, J, 0,
+                                                             bits);
         s = s1;
     } else if constexpr (Level == 3) {
         const avx512::PairColumns col{X, Y, Z, U, V, W, VOL, R2, CW};
-        m = avx2::gather_pairs<Contact, PairSupport>(nodes, me, idx + s0, s1 - s0, skip_r2, col, J, 0, bits);
+        m = avx2::gather_pairs<Contact, PairSupport, VarH>(nodes, me, idx + s0, s1 - s0, skip_r2, col, J, 0,
+                                                           bits);
         s = s0 + (s1 - s0) / 4 * 4;
     }
 #endif
@@ -113,7 +114,7 @@ template <bool Contact, KernelKind K, int Level, bool VarH, bool Single, bool Co
         U[m] = nb.vx - me.vx, V[m] = nb.vy - me.vy, W[m] = nb.vz - me.vz, VOL[m] = nb.vol;
         // With contact planes, a pair with a ghost across one counts only while both ends hold.
         if constexpr (Contact) CW[m] = nb.aux >= 2.0 ? 1.0 : nb.aux * (me.aux - 2.0);
-        J[m] = j;
+        if constexpr (VarH) J[m] = j;
         double lim = skip_r2;
         if constexpr (PairSupport) {
             const double hs = me.aux + nb.aux;

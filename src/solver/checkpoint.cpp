@@ -10,7 +10,8 @@
 namespace fragsph {
 
 namespace {
-constexpr char kMagic[] = "fragsph checkpoint 3\n";  // 2: the second settle rule's state; 3: no T
+constexpr std::string_view kMagicName = "fragsph checkpoint ";
+constexpr std::string_view kFormat = "3";  // 2: the second settle rule's state; 3: no T
 
 /// Calls f on every per-particle array a checkpoint holds, in file order (fields that are empty when
 /// unused, such as h, stay empty).
@@ -75,17 +76,15 @@ public:
         return c;
     }
     void skip_magic() {
-        if (data_.compare(0, sizeof(kMagic) - 1, kMagic) != 0) {
-            constexpr std::string_view kName = "fragsph checkpoint ";
-            if (data_.compare(0, kName.size(), kName) == 0)  // another format: say which, and what to do
-                throw CheckpointError(path_ + ": checkpoint format " +
-                                      data_.substr(kName.size(), data_.find('\n') - kName.size()) +
-                                      ", this build reads format " +
-                                      std::string(kMagic + kName.size(), sizeof(kMagic) - 2 - kName.size()) +
-                                      ": run it again without resuming, or with the build that wrote it");
+        const std::size_t eol = data_.find('\n');
+        if (data_.compare(0, kMagicName.size(), kMagicName) != 0 || eol == std::string::npos)
             throw CheckpointError(path_ + ": not a fragsph checkpoint");
-        }
-        at_ = sizeof(kMagic) - 1;
+        const std::string format = data_.substr(kMagicName.size(), eol - kMagicName.size());
+        if (format != kFormat)  // another format: say which, and what to do
+            throw CheckpointError(path_ + ": checkpoint format " + format + ", this build reads format " +
+                                  std::string(kFormat) +
+                                  ": run it again without resuming, or with the build that wrote it");
+        at_ = eol + 1;
     }
     bool done() const { return at_ == data_.size(); }
 
@@ -100,7 +99,7 @@ private:
 
 std::string checkpoint_bytes(const Particles& P, const PropagatorClock& c, const LoopState& loop) {
     Writer w;
-    std::string head(kMagic);
+    std::string head = std::string(kMagicName) + std::string(kFormat) + "\n";
     const std::size_t n = P.n_real;
     w.pod(static_cast<std::uint64_t>(n));
     for_each_array(P, [&](const auto& v) { w.vec(v, n); });

@@ -50,7 +50,7 @@ struct MemoryUse {
     std::size_t particles = 0;       ///< state, derived fields and rates of reals and ghosts
     std::size_t step_start = 0;      ///< the corrector's copies of the step-start state and rates
     std::size_t neighbor_lists = 0;  ///< list offsets, and indices at the most the lists have held
-    std::size_t pair_data = 0;       ///< pass 1 -> pass 2: kernel factors, compacted indices, counts
+    std::size_t pair_data = 0;       ///< pass 1 -> pass 2: kernel factors, keep bits over the lists, offsets
     std::size_t pass_records = 0;    ///< the packed neighbour records of the two passes (one buffer)
     std::size_t cell_grid = 0;
     std::size_t list_guard = 0;
