@@ -28,7 +28,8 @@ namespace fragsph::avx2 {
 
 /// As avx512::gather_pairs, for the first (count / 4) * 4 listed neighbours. PairSupport (variable h
 /// without contact planes, where GradientNode::aux holds h): a pair is kept within its own support,
-/// r2 <= (h_i + h_j)^2 (1 + 1e-9), as the scalar loop keeps it, not within skip_r2.
+/// r2 <= (h_i + h_j)^2 (1 + 1e-9), as the scalar loop keeps it, not within skip_r2, and its mean h
+/// 0.5 (h_i + h_j) goes to col.hh.
 template <bool Contact, bool PairSupport, bool Indices>
 [[gnu::target("arch=x86-64-v3")]] inline std::uint32_t gather_pairs(
     const GradientNode* nodes, const GradientNode& me, const std::uint32_t* idx, std::uint32_t count,
@@ -38,6 +39,7 @@ template <bool Contact, bool PairSupport, bool Indices>
     const __m256d skip = _mm256_set1_pd(skip_r2), two = _mm256_set1_pd(2.0), one = _mm256_set1_pd(1.0);
     const __m256d mc2 = _mm256_set1_pd(me.aux - 2.0);
     const __m256d mh = _mm256_set1_pd(me.aux), margin = _mm256_set1_pd(1.0 + 1e-9);
+    const __m256d half = _mm256_set1_pd(0.5);
     for (std::uint32_t s = 0; s + 4 <= count; s += 4) {
         __m256d lo[4], hi[4], a[4], b[4];
         for (int q = 0; q < 4; ++q) {
@@ -50,13 +52,14 @@ template <bool Contact, bool PairSupport, bool Indices>
                       dz = _mm256_sub_pd(mz, a[2]);
         const __m256d r2 =
             _mm256_add_pd(_mm256_add_pd(_mm256_mul_pd(dx, dx), _mm256_mul_pd(dy, dy)), _mm256_mul_pd(dz, dz));
-        __m256d lim = skip;
+        __m256d lim = skip, hs = mh;
         if constexpr (PairSupport) {
-            const __m256d hs = _mm256_add_pd(mh, b[3]);
+            hs = _mm256_add_pd(mh, b[3]);
             lim = _mm256_mul_pd(_mm256_mul_pd(hs, hs), margin);
         }
         const int keep = _mm256_movemask_pd(_mm256_cmp_pd(r2, lim, _CMP_NGT_UQ));  // !(r2 > lim)
         const __m256i order = double_order(keep);
+        if constexpr (PairSupport) put_kept(col.hh + m, order, _mm256_mul_pd(half, hs));
         put_kept(col.x + m, order, dx), put_kept(col.y + m, order, dy), put_kept(col.z + m, order, dz);
         put_kept(col.r2 + m, order, r2), put_kept(col.u + m, order, _mm256_sub_pd(a[3], mvx));
         put_kept(col.v + m, order, _mm256_sub_pd(b[0], mvy)),
@@ -119,37 +122,73 @@ template <bool Contact, bool PairSupport, bool Indices>
     return _mm256_cvtps_pd(_mm_loadu_ps(p));
 }
 
-/// One group of four pairs from s of pass 2's stage 1, its sums added to a (su x y z, fs x y z).
+/// Quarter k (four doubles from 4 k) of the four records as four columns.
+[[gnu::target("arch=x86-64-v3"), gnu::always_inline]] inline void quarter(const double* const rec[4], int k,
+                                                                          __m256d c[4]) {
+    __m256d r[4];
+    for (int q = 0; q < 4; ++q) r[q] = _mm256_load_pd(rec[q] + 4 * k);
+    transpose4(r, c);
+}
+
+/// One group of four pairs from s of pass 2's stage 1, its sums added to a (su x y z, fs x y z). The
+/// records are consumed quarter by quarter, each stored or folded into the sums before the next is loaded,
+/// and the particle's own fields are broadcast from its record at their use: with the twelve sums of
+/// the two lane halves live across the loop, holding all twenty transposed quarters and seven broadcasts
+/// had GCC spill a third of the loop's instructions to the stack.
+/// Four lanes of pass 2's stress sums: sum u = V_j g and sum T_j u, x y z each.
+struct ForceSums {
+    __m256d ux, uy, uz, fx, fy, fz;
+};
+
+/// Lanes half .. half + 3 of the sums su (x, y, z) and fs (x, y, z), and back.
+[[gnu::target("arch=x86-64-v3"), gnu::always_inline]] inline ForceSums load_sums(const double (*su)[8],
+                                                                                 const double (*fs)[8],
+                                                                                 int half) {
+    return {_mm256_loadu_pd(su[0] + half), _mm256_loadu_pd(su[1] + half), _mm256_loadu_pd(su[2] + half),
+            _mm256_loadu_pd(fs[0] + half), _mm256_loadu_pd(fs[1] + half), _mm256_loadu_pd(fs[2] + half)};
+}
+[[gnu::target("arch=x86-64-v3"), gnu::always_inline]] inline void store_sums(const ForceSums& a,
+                                                                             double (*su)[8], double (*fs)[8],
+                                                                             int half) {
+    _mm256_storeu_pd(su[0] + half, a.ux), _mm256_storeu_pd(su[1] + half, a.uy);
+    _mm256_storeu_pd(su[2] + half, a.uz), _mm256_storeu_pd(fs[0] + half, a.fx);
+    _mm256_storeu_pd(fs[1] + half, a.fy), _mm256_storeu_pd(fs[2] + half, a.fz);
+}
+
 template <bool VarH, class FT>
 [[gnu::target("arch=x86-64-v3"), gnu::always_inline]] inline void force_group(
-    const ForceNode* nodes, const std::uint32_t* pj, const FT* pf, std::uint32_t s,
-    const avx512::ForceColumns& col, double* hh, const __m256d m[7], __m256d a[6]) {
-    const __m256d mx = m[0], my = m[1], mz = m[2], mvx = m[3], mvy = m[4], mvz = m[5], mh = m[6];
-    const __m256d half = _mm256_set1_pd(0.5);
+    const ForceNode* nodes, const ForceNode& me, const std::uint32_t* pj, const FT* pf, std::uint32_t s,
+    const avx512::ForceColumns& col, double* hh, ForceSums& a) {
     // Quarter k of the four records: x y z vx | vy vz vol mass | rho cs T0 T1 | T2 T3 T4 T5 | T6 T7 T8 h.
-    __m256d c[5][4];
-    for (int k = 0; k < 5; ++k) {
-        __m256d r[4];
-        for (int q = 0; q < 4; ++q) r[q] = _mm256_load_pd(&nodes[pj[s + q]].x + 4 * k);
-        transpose4(r, c[k]);
-    }
+    const double* rec[4];
+    for (int q = 0; q < 4; ++q) rec[q] = &nodes[pj[s + q]].x;
+    __m256d c[4];
+    quarter(rec, 0, c);
     const __m256d f = load_factors(pf + s);
-    const __m256d dx = _mm256_sub_pd(mx, c[0][0]), dy = _mm256_sub_pd(my, c[0][1]),
-                  dz = _mm256_sub_pd(mz, c[0][2]);
-    const __m256d gx = _mm256_mul_pd(dx, f), gy = _mm256_mul_pd(dy, f), gz = _mm256_mul_pd(dz, f);
-    const __m256d vol = c[1][2];
-    const __m256d ux = _mm256_mul_pd(vol, gx), uy = _mm256_mul_pd(vol, gy), uz = _mm256_mul_pd(vol, gz);
-    a[0] = _mm256_add_pd(a[0], ux), a[1] = _mm256_add_pd(a[1], uy), a[2] = _mm256_add_pd(a[2], uz);
-    a[3] = _mm256_add_pd(a[3], stress_row(c[2][2], c[2][3], c[3][0], ux, uy, uz));
-    a[4] = _mm256_add_pd(a[4], stress_row(c[3][1], c[3][2], c[3][3], ux, uy, uz));
-    a[5] = _mm256_add_pd(a[5], stress_row(c[4][0], c[4][1], c[4][2], ux, uy, uz));
+    const __m256d dx = _mm256_sub_pd(_mm256_broadcast_sd(&me.x), c[0]),
+                  dy = _mm256_sub_pd(_mm256_broadcast_sd(&me.y), c[1]),
+                  dz = _mm256_sub_pd(_mm256_broadcast_sd(&me.z), c[2]);
     _mm256_storeu_pd(col.dx + s, dx), _mm256_storeu_pd(col.dy + s, dy), _mm256_storeu_pd(col.dz + s, dz);
-    _mm256_storeu_pd(col.dvx + s, _mm256_sub_pd(mvx, c[0][3]));
-    _mm256_storeu_pd(col.dvy + s, _mm256_sub_pd(mvy, c[1][0]));
-    _mm256_storeu_pd(col.dvz + s, _mm256_sub_pd(mvz, c[1][1]));
-    _mm256_storeu_pd(col.f + s, f), _mm256_storeu_pd(col.mass + s, c[1][3]);
-    _mm256_storeu_pd(col.rho + s, c[2][0]), _mm256_storeu_pd(col.cs + s, c[2][1]);
-    if constexpr (VarH) _mm256_storeu_pd(hh + s, _mm256_mul_pd(half, _mm256_add_pd(mh, c[4][3])));
+    _mm256_storeu_pd(col.dvx + s, _mm256_sub_pd(_mm256_broadcast_sd(&me.vx), c[3]));
+    _mm256_storeu_pd(col.f + s, f);
+    const __m256d gx = _mm256_mul_pd(dx, f), gy = _mm256_mul_pd(dy, f), gz = _mm256_mul_pd(dz, f);
+    quarter(rec, 1, c);
+    _mm256_storeu_pd(col.dvy + s, _mm256_sub_pd(_mm256_broadcast_sd(&me.vy), c[0]));
+    _mm256_storeu_pd(col.dvz + s, _mm256_sub_pd(_mm256_broadcast_sd(&me.vz), c[1]));
+    _mm256_storeu_pd(col.mass + s, c[3]);
+    const __m256d ux = _mm256_mul_pd(c[2], gx), uy = _mm256_mul_pd(c[2], gy), uz = _mm256_mul_pd(c[2], gz);
+    a.ux = _mm256_add_pd(a.ux, ux), a.uy = _mm256_add_pd(a.uy, uy), a.uz = _mm256_add_pd(a.uz, uz);
+    quarter(rec, 2, c);
+    _mm256_storeu_pd(col.rho + s, c[0]), _mm256_storeu_pd(col.cs + s, c[1]);
+    const __m256d t0 = c[2], t1 = c[3];
+    quarter(rec, 3, c);
+    a.fx = _mm256_add_pd(a.fx, stress_row(t0, t1, c[0], ux, uy, uz));
+    a.fy = _mm256_add_pd(a.fy, stress_row(c[1], c[2], c[3], ux, uy, uz));
+    quarter(rec, 4, c);
+    a.fz = _mm256_add_pd(a.fz, stress_row(c[0], c[1], c[2], ux, uy, uz));
+    if constexpr (VarH)
+        _mm256_storeu_pd(hh + s,
+                         _mm256_mul_pd(_mm256_set1_pd(0.5), _mm256_add_pd(_mm256_broadcast_sd(&me.h), c[3])));
 }
 
 template <bool VarH, class FT>
@@ -157,23 +196,13 @@ template <bool VarH, class FT>
     const ForceNode* nodes, const ForceNode& me, const std::uint32_t* pj, const FT* pf, std::uint32_t count,
     const avx512::ForceColumns& col, double* hh, double (*su)[8], double (*fs)[8]) {
     static_assert(sizeof(ForceNode) == 160 && alignof(ForceNode) >= 32, "quarters of 32 aligned bytes");
-    const __m256d m[7] = {_mm256_set1_pd(me.x),  _mm256_set1_pd(me.y),  _mm256_set1_pd(me.z),
-                          _mm256_set1_pd(me.vx), _mm256_set1_pd(me.vy), _mm256_set1_pd(me.vz),
-                          _mm256_set1_pd(me.h)};
-    __m256d lo[6], hi[6];  // lanes 0-3 and 4-7 of su (x, y, z) and fs (x, y, z)
-    for (int c = 0; c < 3; ++c) {
-        lo[c] = _mm256_loadu_pd(su[c]), hi[c] = _mm256_loadu_pd(su[c] + 4);
-        lo[3 + c] = _mm256_loadu_pd(fs[c]), hi[3 + c] = _mm256_loadu_pd(fs[c] + 4);
-    }
+    ForceSums lo = load_sums(su, fs, 0), hi = load_sums(su, fs, 4);
     std::uint32_t s = 0;
     for (; s + 8 <= count; s += 8)
-        force_group<VarH>(nodes, pj, pf, s, col, hh, m, lo),
-            force_group<VarH>(nodes, pj, pf, s + 4, col, hh, m, hi);
-    if (s + 4 <= count) force_group<VarH>(nodes, pj, pf, s, col, hh, m, lo), s += 4;
-    for (int c = 0; c < 3; ++c) {
-        _mm256_storeu_pd(su[c], lo[c]), _mm256_storeu_pd(su[c] + 4, hi[c]);
-        _mm256_storeu_pd(fs[c], lo[3 + c]), _mm256_storeu_pd(fs[c] + 4, hi[3 + c]);
-    }
+        force_group<VarH>(nodes, me, pj, pf, s, col, hh, lo),
+            force_group<VarH>(nodes, me, pj, pf, s + 4, col, hh, hi);
+    if (s + 4 <= count) force_group<VarH>(nodes, me, pj, pf, s, col, hh, lo), s += 4;
+    store_sums(lo, su, fs, 0), store_sums(hi, su, fs, 4);
     return s;
 }
 

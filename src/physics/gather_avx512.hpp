@@ -21,7 +21,7 @@ namespace fragsph::avx512 {
 
 /// The columns stage 1 fills, each with room for the whole list plus one lane group.
 struct PairColumns {
-    double *x, *y, *z, *u, *v, *w, *vol, *r2, *cw;
+    double *x, *y, *z, *u, *v, *w, *vol, *r2, *cw, *hh;  ///< hh: the pair's mean h, with PairSupport
 };
 
 /// Eight records as eight columns: c[k] holds field k of records 0..7 (an 8 x 8 transpose in three
@@ -73,8 +73,10 @@ struct PairColumns {
 /// lane group; the caller's slack of one group absorbs what lies past the kept pairs. The last, partial
 /// group reads `me` in its idle lanes and keeps none of them.
 /// PairSupport (variable h without contact planes, where GradientNode::aux holds h): a pair is kept within
-/// its own support, r2 <= (h_i + h_j)^2 (1 + 1e-9), as the scalar loop keeps it, not within skip_r2.
-/// Indices: the indices are written (only variable h reads them, for h_j); without it pj is not touched.
+/// its own support, r2 <= (h_i + h_j)^2 (1 + 1e-9), as the scalar loop keeps it, not within skip_r2, and
+/// its mean h 0.5 (h_i + h_j) goes to col.hh.
+/// Indices: the indices are written (variable h with contact planes reads them, for h_j); without it pj is
+/// not touched.
 template <bool Contact, bool PairSupport, bool Indices>
 [[gnu::target("arch=x86-64-v4")]] inline std::uint32_t gather_pairs(
     const GradientNode* nodes, const GradientNode& me, const std::uint32_t* idx, std::uint32_t count,
@@ -85,6 +87,7 @@ template <bool Contact, bool PairSupport, bool Indices>
     const __m512d skip = _mm512_set1_pd(skip_r2), two = _mm512_set1_pd(2.0), one = _mm512_set1_pd(1.0);
     const __m512d mc2 = _mm512_set1_pd(me.aux - 2.0);
     const __m512d mh = _mm512_set1_pd(me.aux), margin = _mm512_set1_pd(1.0 + 1e-9);
+    const __m512d half = _mm512_set1_pd(0.5);
     for (std::uint32_t s = 0; s < count; s += 8) {
         const std::uint32_t rem = count - s;
         const __mmask8 live = rem >= 8 ? __mmask8(0xFF) : static_cast<__mmask8>((1u << rem) - 1u);
@@ -99,13 +102,14 @@ template <bool Contact, bool PairSupport, bool Indices>
                       dz = _mm512_sub_pd(mz, c[2]);
         const __m512d r2 =
             _mm512_add_pd(_mm512_add_pd(_mm512_mul_pd(dx, dx), _mm512_mul_pd(dy, dy)), _mm512_mul_pd(dz, dz));
-        __m512d lim = skip;
+        __m512d lim = skip, hs = mh;
         if constexpr (PairSupport) {
-            const __m512d hs = _mm512_add_pd(mh, c[7]);
+            hs = _mm512_add_pd(mh, c[7]);
             lim = _mm512_mul_pd(_mm512_mul_pd(hs, hs), margin);
         }
         // The scalar loop's !(r2 > lim), among the live lanes.
         const __mmask8 keep = _mm512_mask_cmp_pd_mask(live, r2, lim, _CMP_NGT_UQ);
+        if constexpr (PairSupport) put_kept(col.hh + m, keep, _mm512_mul_pd(half, hs));
         put_kept(col.x + m, keep, dx), put_kept(col.y + m, keep, dy), put_kept(col.z + m, keep, dz);
         put_kept(col.r2 + m, keep, r2), put_kept(col.u + m, keep, _mm512_sub_pd(c[3], mvx));
         put_kept(col.v + m, keep, _mm512_sub_pd(c[4], mvy)),

@@ -57,7 +57,8 @@ void reserve_fresh(std::vector<T>& v, std::size_t n) {
 
 /// Level 4 (AVX-512): stage 1 by whole records and a compress (gather_avx512.hpp); level 3 (AVX2): by
 /// records in halves and a permutation table (gather_avx2.hpp); 0: the scalar loop. VarH: each pair at its
-/// mean smoothing length (SphParams::variable_h), gathered after stage 1 from P.h. Corr: the gradient
+/// mean smoothing length (SphParams::variable_h), formed in stage 1 from the records' h, or with contact
+/// planes (whose records carry no h) gathered after it from P.h. Corr: the gradient
 /// correction (SphParams::corrected); without it B is not summed (C = I), 6 of the 15 sums a pair.
 template <bool Contact, KernelKind K, int Level, bool VarH, bool Single, bool Corr>
 [[gnu::always_inline]] inline void gradient_particle(Particles& P, const NeighborList& nl,
@@ -79,8 +80,11 @@ template <bool Contact, KernelKind K, int Level, bool VarH, bool Single, bool Co
     const std::uint32_t s0 = nl.offset[i], s1 = nl.offset[i + 1];
     const std::size_t cap = s1 - s0 + lanes::kLanes;
     if (scr.cols.size() < kFields * cap) scr.cols.resize(kFields * cap);
-    if (VarH && scr.j.size() < cap) scr.j.resize(cap);
-    std::uint32_t* J = scr.j.data();  // the gathered pairs' indices: gathered only for h_j (variable h)
+    // The gathered pairs' indices, for h_j: with variable h and contact planes only (without them the records
+    // carry h, and stage 1 forms each pair's mean h from them).
+    constexpr bool Indices = VarH && !PairSupport;
+    if (Indices && scr.j.size() < cap) scr.j.resize(cap);
+    std::uint32_t* J = scr.j.data();
     // The keep bits of i's list, in the pair block: stage 1 sets those of the pairs it gathers, and those
     // whose factor turns out 0 are cleared after stage 2.
     const std::uint32_t words = keep_words(s1 - s0);
@@ -94,14 +98,14 @@ template <bool Contact, KernelKind K, int Level, bool VarH, bool Single, bool Co
     std::uint32_t m = 0, s = s0;
 #if FRAGSPH_ISA_LEVELS
     if constexpr (Level == 4) {
-        const avx512::PairColumns col{X, Y, Z, U, V, W, VOL, R2, CW};
-        m = avx512::gather_pairs<Contact, PairSupport, VarH>(nodes, me, idx + s0, s1 - s0, skip_r2, col, J, 0,
-                                                             bits);
+        const avx512::PairColumns col{X, Y, Z, U, V, W, VOL, R2, CW, HH};
+        m = avx512::gather_pairs<Contact, PairSupport, Indices>(nodes, me, idx + s0, s1 - s0, skip_r2, col, J,
+                                                                0, bits);
         s = s1;
     } else if constexpr (Level == 3) {
-        const avx512::PairColumns col{X, Y, Z, U, V, W, VOL, R2, CW};
-        m = avx2::gather_pairs<Contact, PairSupport, VarH>(nodes, me, idx + s0, s1 - s0, skip_r2, col, J, 0,
-                                                           bits);
+        const avx512::PairColumns col{X, Y, Z, U, V, W, VOL, R2, CW, HH};
+        m = avx2::gather_pairs<Contact, PairSupport, Indices>(nodes, me, idx + s0, s1 - s0, skip_r2, col, J,
+                                                              0, bits);
         s = s0 + (s1 - s0) / 4 * 4;
     }
 #endif
@@ -114,11 +118,12 @@ template <bool Contact, KernelKind K, int Level, bool VarH, bool Single, bool Co
         U[m] = nb.vx - me.vx, V[m] = nb.vy - me.vy, W[m] = nb.vz - me.vz, VOL[m] = nb.vol;
         // With contact planes, a pair with a ghost across one counts only while both ends hold.
         if constexpr (Contact) CW[m] = nb.aux >= 2.0 ? 1.0 : nb.aux * (me.aux - 2.0);
-        if constexpr (VarH) J[m] = j;
+        if constexpr (Indices) J[m] = j;
         double lim = skip_r2;
         if constexpr (PairSupport) {
             const double hs = me.aux + nb.aux;
             lim = hs * hs * (1.0 + 1e-9);
+            HH[m] = 0.5 * hs;
         }
         const std::uint32_t kept = r2 > lim ? 0u : 1u;
         bits[(s - s0) / 64] |= std::uint64_t{kept} << ((s - s0) % 64);
@@ -131,7 +136,8 @@ template <bool Contact, KernelKind K, int Level, bool VarH, bool Single, bool Co
     if constexpr (VarH) {
         const double* h = P.h.data();
         const double hi = h[i];
-        for (std::uint32_t k = 0; k < m; ++k) HH[k] = 0.5 * (hi + h[J[k]]);
+        if constexpr (Indices)
+            for (std::uint32_t k = 0; k < m; ++k) HH[k] = 0.5 * (hi + h[J[k]]);
         for (std::uint32_t k = m; k < m_pad; ++k) HH[k] = hi, R2[k] = 16.0 * ws.h_max * ws.h_max;
     }
 
