@@ -18,6 +18,7 @@ fragsph_test(core_tests core/kernel_test.cpp core/body_test.cpp core/neighbor_te
 fragsph_test(physics_tests physics/eos_test.cpp physics/strength_test.cpp physics/fracture_test.cpp
   physics/isa_levels_test.cpp
   physics/sph_passes_test.cpp physics/variable_h_test.cpp physics/hourglass_penalty_test.cpp physics/symmetry_planes_test.cpp
+  physics/stress_rate_test.cpp
   support/deck_run.cpp)
 fragsph_test(io_tests io/units_test.cpp io/deck_test.cpp io/config_builder_test.cpp io/output_test.cpp)
 fragsph_test(analysis_tests analysis/fragments_test.cpp analysis/ensemble_stats_test.cpp analysis/scaling_fit_test.cpp)

@@ -3,7 +3,7 @@
 
 On a shared guest whose speed swings by 1.5x within minutes, a timed A/B cannot resolve a few per cent. This
 reads a callgrind profile made with `--dump-instr=yes`, finds the loops (backward jumps) of the functions
-whose names contain PATTERN, and prints for each loop its instructions, how often its back jump ran, its
+whose names contain PATTERN, and prints for each loop that ran (its back jump taken) its instructions, how often its back jump ran, its
 share of the run's executed instructions, the stack references in its body (spills), and llvm-mca's
 steady-state cycles per iteration for a CPU model (MCA_CPU, znver3 by default; a static model that assumes
 L1 hits, so it weighs a change to a loop body, not the memory traffic). Used for "Where the time goes" in
@@ -87,6 +87,8 @@ def main():
     ap.add_argument("binary")
     ap.add_argument("pattern", help="part of the demangled function name")
     ap.add_argument("--min-share", type=float, default=1.0, help="smallest share of the run [%%] to print")
+    ap.add_argument("--max-body", type=int, default=600,
+                    help="longest loop body to print (the outer loops around inner ones are not modelled)")
     ap.add_argument("--mca", default=shutil.which("llvm-mca-15") or shutil.which("llvm-mca"))
     ap.add_argument("--cpu", default="znver3")
     args = ap.parse_args()
@@ -105,7 +107,7 @@ def main():
                 continue
             j = index[int(jump.group(1), 16)]
             c = sum(cost.get(rows[k][0], 0) for k in range(j, i + 1))
-            if 100 * c / total < args.min_share:
+            if 100 * c / total < args.min_share or cost.get(a, 0) == 0 or i - j + 1 > args.max_body:
                 continue
             body = [ins for _, ins in rows[j:i + 1]]
             spills = sum(1 for ins in body if "(%rsp)" in ins or "(%rbp)" in ins)

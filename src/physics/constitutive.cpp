@@ -42,7 +42,10 @@ void update(Particles& P, const Material& mat, const Eos& eos, bool density_form
         if (shear) {
             const Mat3 Sm = to_mat(S);
             const Mat3 Dd = D - (D.trace() / 3.0) * Mat3::Identity();
-            P.dS.set(i, to_sym(2.0 * G * Dd + W * Sm + Sm * W.transpose()));
+            // Sm W^T = (W Sm)^T to the bit: Sm is symmetric, and each coefficient of either product sums the
+            // same three products in the same order, so one product serves both (45 operations fewer).
+            const Mat3 WS = W * Sm;
+            P.dS.set(i, to_sym(2.0 * G * Dd + WS + WS.transpose()));
         } else {
             P.dS.set(i, Sym6{0, 0, 0, 0, 0, 0});
         }
