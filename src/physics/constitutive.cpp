@@ -16,11 +16,11 @@ void update(Particles& P, const Material& mat, const Eos& eos, bool density_form
     for (std::size_t i = 0; i < n; ++i) {
         const double rho = P.rho[i];
         const bool failed = P.failed[i] != 0;
-        double p = eos.pressure(rho, P.e[i]);
-        if (failed) p = std::max(p, 0.0);
+        const double p_eos = eos.pressure(rho, P.e[i]);
+        const double p = failed ? std::max(p_eos, 0.0) : p_eos;
         P.p[i] = p;
         const bool shear = G > 0.0 && !failed;
-        P.cs[i] = std::sqrt(eos.bulk_c2(rho, P.e[i]) + (shear ? 4.0 * G / (3.0 * rho) : 0.0));
+        P.cs[i] = std::sqrt(eos.bulk_c2_at(rho, p_eos) + (shear ? 4.0 * G / (3.0 * rho) : 0.0));
 
         const Sym6 S = P.S.get(i);
         const Mat3 sigma = to_mat(S) - p * Mat3::Identity();

@@ -25,7 +25,11 @@ struct MieGruneisen {
     }
 
     /// Square of the bulk sound speed [m^2/s^2]: (dp/drho)_e + p/rho^2 (dp/de)_rho, floored at (c0/10)^2.
-    double bulk_c2(double rho, double e) const {
+    double bulk_c2(double rho, double e) const { return bulk_c2_at(rho, pressure(rho, e)); }
+
+    /// bulk_c2 with the pressure p = pressure(rho, e) already formed (the constitutive update has it: the
+    /// same value, so the same result, without the EOS a second time).
+    double bulk_c2_at(double rho, double p) const {
         const double mu = rho / rho0 - 1.0;
         const double K = rho0 * c0 * c0;
         double dpdmu = K;
@@ -33,7 +37,7 @@ struct MieGruneisen {
             const double b = 1.0 - 0.5 * gamma0, c = s - 1.0, den = 1.0 - c * mu;
             dpdmu = K * ((1.0 + 2.0 * b * mu) * den + 2.0 * c * mu * (1.0 + b * mu)) / (den * den * den);
         }
-        const double c2 = dpdmu / rho0 + pressure(rho, e) / (rho * rho) * gamma0 * rho0;
+        const double c2 = dpdmu / rho0 + p / (rho * rho) * gamma0 * rho0;
         return std::max(c2, 0.01 * c0 * c0);
     }
 };
@@ -44,6 +48,7 @@ struct LinearEos {
     bool operator==(const LinearEos&) const = default;
     double pressure(double rho, double /*e*/) const { return rho0 * c0 * c0 * (rho / rho0 - 1.0); }
     double bulk_c2(double /*rho*/, double /*e*/) const { return c0 * c0; }
+    double bulk_c2_at(double /*rho*/, double /*p*/) const { return c0 * c0; }
 };
 
 }  // namespace fragsph
