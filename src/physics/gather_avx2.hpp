@@ -130,11 +130,6 @@ template <bool Contact, bool PairSupport, bool Indices>
     transpose4(r, c);
 }
 
-/// One group of four pairs from s of pass 2's stage 1, its sums added to a (su x y z, fs x y z). The
-/// records are consumed quarter by quarter, each stored or folded into the sums before the next is loaded,
-/// and the particle's own fields are broadcast from its record at their use: with the twelve sums of
-/// the two lane halves live across the loop, holding all twenty transposed quarters and seven broadcasts
-/// had GCC spill a third of the loop's instructions to the stack.
 /// Four lanes of pass 2's stress sums: sum u = V_j g and sum T_j u, x y z each.
 struct ForceSums {
     __m256d ux, uy, uz, fx, fy, fz;
@@ -155,6 +150,11 @@ struct ForceSums {
     _mm256_storeu_pd(fs[1] + half, a.fy), _mm256_storeu_pd(fs[2] + half, a.fz);
 }
 
+/// One group of four pairs from s of pass 2's stage 1, its sums added to a (su x y z, fs x y z). The
+/// records are consumed quarter by quarter, each stored or folded into the sums before the next is loaded,
+/// and the particle's own fields are broadcast from its record at their use: with the twelve sums of
+/// the two lane halves live across the loop, holding all twenty transposed quarters and seven broadcasts
+/// had GCC spill a third of the loop's instructions to the stack.
 template <bool VarH, class FT>
 [[gnu::target("arch=x86-64-v3"), gnu::always_inline]] inline void force_group(
     const ForceNode* nodes, const ForceNode& me, const std::uint32_t* pj, const FT* pf, std::uint32_t s,
