@@ -7,7 +7,8 @@ whose names contain PATTERN, and prints for each loop that ran (its back jump ta
 share of the run's executed instructions, the stack references in its body (spills), and llvm-mca's
 steady-state cycles per iteration for a CPU model (MCA_CPU, znver3 by default; a static model that assumes
 L1 hits, so it weighs a change to a loop body, not the memory traffic). Used for "Where the time goes" in
-docs/performance.md.
+docs/performance.md. Needs valgrind, binutils' objdump and llvm-mca (`apt-get install valgrind llvm-15`);
+without llvm-mca the cycles print as nan.
 
   OMP_NUM_THREADS=1 valgrind --tool=callgrind --dump-instr=yes --callgrind-out-file=cg.out \\
       build/fragsph run --threads 1 --set body.diameter="6.35 mm" --set run.max_steps=8 -q --out DIR
