@@ -135,8 +135,7 @@ static void BM_ForcePassCachedRecords(benchmark::State& st) {
         const PairSpan ps = ws.pairs(i);
         std::uint32_t t = 0;
         for (std::uint32_t e = 0; e < ps.listed; ++e)
-            if (ps.keep[e / 64] >> (e % 64) & 1u)
-                nl.index[nl.offset[i] + e] = static_cast<std::uint32_t>((i + 1 + t++ % 32) % n);
+            if (ps.kept(e)) nl.index[nl.offset[i] + e] = static_cast<std::uint32_t>((i + 1 + t++ % 32) % n);
     }
     Field mu;
     for (auto _ : st) force_pass(P, s.cfg.prop.sph, ws, mu, 0.0, best_isa());

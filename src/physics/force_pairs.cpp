@@ -58,7 +58,7 @@ template <int Level, bool VarH, bool Single>
 #endif
         for (; s < span.listed; ++s) {  // the list, or what the wide loop left of it
             pj[k] = span.list[s];
-            k += static_cast<std::uint32_t>(span.keep[s / 64] >> (s % 64) & 1u);
+            k += span.kept(s) ? 1u : 0u;
         }
     }
     const std::size_t cap = m + lanes::kLanes;

@@ -26,6 +26,14 @@ namespace fragsph::avx2 {
     c[2] = _mm256_permute2f128_pd(t0, t2, 0x31), c[3] = _mm256_permute2f128_pd(t1, t3, 0x31);
 }
 
+/// Quarter k (four doubles from 4 k) of four records (32-byte aligned) as four columns.
+[[gnu::target("arch=x86-64-v3"), gnu::always_inline]] inline void quarter(const double* const rec[4], int k,
+                                                                          __m256d c[4]) {
+    __m256d r[4];
+    for (int q = 0; q < 4; ++q) r[q] = _mm256_load_pd(rec[q] + 4 * k);
+    transpose4(r, c);
+}
+
 /// As avx512::gather_pairs, for the first (count / 4) * 4 listed neighbours. PairSupport (variable h
 /// without contact planes, where GradientNode::aux holds h): a pair is kept within its own support,
 /// r2 <= (h_i + h_j)^2 (1 + 1e-9), as the scalar loop keeps it, not within skip_r2, and its mean h
@@ -41,13 +49,11 @@ template <bool Contact, bool PairSupport, bool Indices>
     const __m256d mh = _mm256_set1_pd(me.aux), margin = _mm256_set1_pd(1.0 + 1e-9);
     const __m256d half = _mm256_set1_pd(0.5);
     for (std::uint32_t s = 0; s + 4 <= count; s += 4) {
-        __m256d lo[4], hi[4], a[4], b[4];
-        for (int q = 0; q < 4; ++q) {
-            const GradientNode& nb = nodes[idx[s + q]];
-            lo[q] = _mm256_load_pd(&nb.x), hi[q] = _mm256_load_pd(&nb.vy);
-        }
-        transpose4(lo, a);  // x y z vx
-        transpose4(hi, b);  // vy vz vol aux
+        const double* rec[4];
+        for (int q = 0; q < 4; ++q) rec[q] = &nodes[idx[s + q]].x;
+        __m256d a[4], b[4];
+        quarter(rec, 0, a);  // x y z vx
+        quarter(rec, 1, b);  // vy vz vol aux
         const __m256d dx = _mm256_sub_pd(mx, a[0]), dy = _mm256_sub_pd(my, a[1]),
                       dz = _mm256_sub_pd(mz, a[2]);
         const __m256d r2 =
@@ -120,14 +126,6 @@ template <bool Contact, bool PairSupport, bool Indices>
 }
 [[gnu::target("arch=x86-64-v3")]] inline __m256d load_factors(const float* p) {
     return _mm256_cvtps_pd(_mm_loadu_ps(p));
-}
-
-/// Quarter k (four doubles from 4 k) of the four records as four columns.
-[[gnu::target("arch=x86-64-v3"), gnu::always_inline]] inline void quarter(const double* const rec[4], int k,
-                                                                          __m256d c[4]) {
-    __m256d r[4];
-    for (int q = 0; q < 4; ++q) r[q] = _mm256_load_pd(rec[q] + 4 * k);
-    transpose4(r, c);
 }
 
 /// Four lanes of pass 2's stress sums: sum u = V_j g and sum T_j u, x y z each.

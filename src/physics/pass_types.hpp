@@ -151,6 +151,8 @@ struct PairSpan {
     const std::uint32_t* list;
     std::uint32_t listed;
     std::uint32_t n;
+    /// Whether list entry e is a pair (its keep bit).
+    bool kept(std::uint32_t e) const { return (keep[e / 64] >> (e % 64) & 1u) != 0; }
     /// Pair k's factor, widened to double.
     double factor(std::uint32_t k) const { return f32 ? static_cast<double>(f32[k]) : f[k]; }
     /// Writes the pairs' neighbour indices, in list order, to out[0 .. n); returns n.

@@ -128,13 +128,13 @@ void random_stress(Set& s, std::uint64_t seed) {
         s.P.cs[i] = 5000.0 + 500.0 * u(rng);
     }
 }
-/// Pass 2 at the baseline level (returned: the particles after it, with mu_max), then at every level this
-/// CPU runs, each expected to give the same bits in acc, de and mu_max.
 /// Begins the pass-2 records of ws (after pass 1) with the set's T, as the constitutive update does.
 void put_set_stress(const Set& s, PassWorkspace& ws) {
     EXPECT_EQ(s.P.n_ghost(), 0u);  // the force-pass sets have no ghosts
     for (std::size_t i = 0; i < s.P.n_real; ++i) put_stress(ws.records, i, s.T[i]);
 }
+/// Pass 2 at the baseline level (returned: the particles after it, with mu_max), then at every level this
+/// CPU runs, each expected to give the same bits in acc, de and mu_max.
 std::pair<Particles, Field> force_pass_at_every_level(Set& s, PassWorkspace& ws) {
     put_set_stress(s, ws);
     Field mu_ref, mu;
