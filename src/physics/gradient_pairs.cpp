@@ -1,8 +1,9 @@
 /** @file
  *  @brief Pass 1 in two stages per particle: the pairs within the support are gathered into a contiguous
  *  scratch (scalar loads: gather instructions are slower on the CPUs measured, docs/performance.md), then
- *  one loop evaluates kernel factors and sums in 8 fixed lanes (pair_lanes.hpp), which the compiler maps
- *  onto whatever vector width the level has, so every level, and every thread count, gives the same bits. */
+ *  one loop evaluates the kernel factors and another sums in 8 fixed lanes (pair_lanes.hpp), which the
+ *  compiler maps onto whatever vector width the level has, so every level, and every thread count, gives
+ *  the same bits. */
 #include "physics/gradient_pairs.hpp"
 
 #include "physics/gather_avx2.hpp"
@@ -141,27 +142,33 @@ template <bool Contact, KernelKind K, int Level, bool VarH, bool Single, bool Co
         for (std::uint32_t k = m; k < m_pad; ++k) HH[k] = hi, R2[k] = 16.0 * ws.h_max * ws.h_max;
     }
 
-    // Stage 2: kernel factors and the sums B += (r_j - r_i) (x) g, A += (v_j - v_i) (x) g, g = V_j grad_i W.
+    // Stage 2a: the kernel factors in a loop of their own, so that the square roots and divisions of one
+    // group overlap those of the next. In one loop with the sums, the chain from r2 through the divider to
+    // the sums filled the out-of-order window (docs/performance.md, "Pass 1's kernel factors apart").
+#pragma omp simd
+    for (std::size_t k = 0; k < m_pad; ++k) {
+        double f;
+        if constexpr (VarH)
+            f = kern.grad_factor_at<K>(R2[k], HH[k]);
+        else
+            f = kern.grad_factor_of<K>(R2[k]);
+        if constexpr (Contact) f *= CW[k];
+        // Single-precision pairs: B and A are summed over the rounded factors that pass 2 will read, so
+        // C_i corrects the gradients pass 2 uses (exact linear fields and angular momentum hold). A
+        // compile-time switch: a run-time test here kept the lanes from vectorising (pass 1 3x slower).
+        if constexpr (Single) f = round_to_float(f);
+        F[k] = f;
+    }
+    // Stage 2b: the sums B += (r_j - r_i) (x) g, A += (v_j - v_i) (x) g, g = V_j grad_i W.
     alignas(64) double acc[kSums][lanes::kLanes] = {};
     // Each group through its own base pointers: with a 32-bit k0 + l the compiler cannot prove the lanes
     // contiguous (it may wrap) and emulates gathers and scatters.
     for (std::size_t k0 = 0; k0 < m_pad; k0 += lanes::kLanes) {
         const double *x = X + k0, *y = Y + k0, *z = Z + k0, *u = U + k0, *v = V + k0, *w = W + k0;
-        const double *vol = VOL + k0, *r2 = R2 + k0, *cw = CW + k0, *hh = HH + k0;
-        double* fk = F + k0;
+        const double *vol = VOL + k0, *fk = F + k0;
 #pragma omp simd
         for (std::size_t l = 0; l < lanes::kLanes; ++l) {
-            double f;
-            if constexpr (VarH)
-                f = kern.grad_factor_at<K>(r2[l], hh[l]);
-            else
-                f = kern.grad_factor_of<K>(r2[l]);
-            if constexpr (Contact) f *= cw[l];
-            // Single-precision pairs: B and A are summed over the rounded factors that pass 2 will read, so
-            // C_i corrects the gradients pass 2 uses (exact linear fields and angular momentum hold). A
-            // compile-time switch: a run-time test here kept the lanes from vectorising (pass 1 3x slower).
-            if constexpr (Single) f = round_to_float(f);
-            fk[l] = f;
+            const double f = fk[l];
             const double dx = x[l], dy = y[l], dz = z[l];
             const double fv = vol[l] * f;
             const double gx = dx * fv, gy = dy * fv, gz = dz * fv;
