@@ -144,7 +144,7 @@ template <bool Contact, KernelKind K, int Level, bool VarH, bool Single, bool Co
 
     // Stage 2a: the kernel factors in a loop of their own, so that the square roots and divisions of one
     // group overlap those of the next. In one loop with the sums, the chain from r2 through the divider to
-    // the sums filled the out-of-order window (docs/performance.md, "Pass 1's kernel factors apart").
+    // the sums filled the out-of-order window (docs/performance.md, "How the pair passes are made fast").
 #pragma omp simd
     for (std::size_t k = 0; k < m_pad; ++k) {
         double f;
