@@ -159,24 +159,34 @@ template <bool Contact, KernelKind K, int Level, bool VarH, bool Single, bool Co
         if constexpr (Single) f = round_to_float(f);
         F[k] = f;
     }
-    // Stage 2b: the sums B += (r_j - r_i) (x) g, A += (v_j - v_i) (x) g, g = V_j grad_i W.
+    // Stage 2b: the sums B += (r_j - r_i) (x) g, A += (v_j - v_i) (x) g, g = V_j grad_i W, in a loop each:
+    // the 30 lane sums of both at AVX2 (two halves of 15) do not fit its 16 registers, so one loop spilled
+    // them (44 stack references); apart, each loop forms g itself, to the same bits.
     alignas(64) double acc[kSums][lanes::kLanes] = {};
     // Each group through its own base pointers: with a 32-bit k0 + l the compiler cannot prove the lanes
     // contiguous (it may wrap) and emulates gathers and scatters.
+    if constexpr (Corr) {
+        for (std::size_t k0 = 0; k0 < m_pad; k0 += lanes::kLanes) {
+            const double *x = X + k0, *y = Y + k0, *z = Z + k0, *vol = VOL + k0, *fk = F + k0;
+#pragma omp simd
+            for (std::size_t l = 0; l < lanes::kLanes; ++l) {
+                const double dx = x[l], dy = y[l], dz = z[l];
+                const double fv = vol[l] * fk[l];
+                const double gx = dx * fv, gy = dy * fv, gz = dz * fv;
+                acc[0][l] -= dx * gx, acc[1][l] -= dx * gy, acc[2][l] -= dx * gz;
+                acc[3][l] -= dy * gy, acc[4][l] -= dy * gz, acc[5][l] -= dz * gz;
+            }
+        }
+    }
     for (std::size_t k0 = 0; k0 < m_pad; k0 += lanes::kLanes) {
         const double *x = X + k0, *y = Y + k0, *z = Z + k0, *u = U + k0, *v = V + k0, *w = W + k0;
         const double *vol = VOL + k0, *fk = F + k0;
 #pragma omp simd
         for (std::size_t l = 0; l < lanes::kLanes; ++l) {
-            const double f = fk[l];
             const double dx = x[l], dy = y[l], dz = z[l];
-            const double fv = vol[l] * f;
+            const double fv = vol[l] * fk[l];
             const double gx = dx * fv, gy = dy * fv, gz = dz * fv;
             const double dvx = u[l], dvy = v[l], dvz = w[l];
-            if constexpr (Corr) {
-                acc[0][l] -= dx * gx, acc[1][l] -= dx * gy, acc[2][l] -= dx * gz;
-                acc[3][l] -= dy * gy, acc[4][l] -= dy * gz, acc[5][l] -= dz * gz;
-            }
             acc[6][l] += dvx * gx, acc[7][l] += dvx * gy, acc[8][l] += dvx * gz;
             acc[9][l] += dvy * gx, acc[10][l] += dvy * gy, acc[11][l] += dvy * gz;
             acc[12][l] += dvz * gx, acc[13][l] += dvz * gy, acc[14][l] += dvz * gz;
