@@ -71,7 +71,14 @@ template <int Level, bool VarH, bool Single>
     // Stage 1: the stress force (loads of the 9 T_j dominate, so it stays here), pair k in lane k mod 8 of
     // its sums, and the differences and neighbour fields the viscosity needs, into the scratch.
     const double* Ti = me.T;
-    alignas(64) double su[3][lanes::kLanes] = {}, fs[3][lanes::kLanes] = {};
+    // The vector levels' stage 1 starts its sums at +0 and writes them whole, so only the scalar level zeroes
+    // them here (as initialisers, GCC cleared the two arrays by `rep stos` for every particle: 12 % of the
+    // force block's samples in a whole run, docs/performance.md).
+    alignas(64) double su[3][lanes::kLanes], fs[3][lanes::kLanes];
+    if constexpr (!(FRAGSPH_ISA_LEVELS && Level >= 3)) {
+        std::fill_n(&su[0][0], 3 * lanes::kLanes, 0.0);
+        std::fill_n(&fs[0][0], 3 * lanes::kLanes, 0.0);
+    }
     std::uint32_t t = 0;
 #if FRAGSPH_ISA_LEVELS
     if constexpr (Level >= 3) {

@@ -133,13 +133,7 @@ struct ForceSums {
     __m256d ux, uy, uz, fx, fy, fz;
 };
 
-/// Lanes half .. half + 3 of the sums su (x, y, z) and fs (x, y, z), and back.
-[[gnu::target("arch=x86-64-v3"), gnu::always_inline]] inline ForceSums load_sums(const double (*su)[8],
-                                                                                 const double (*fs)[8],
-                                                                                 int half) {
-    return {_mm256_loadu_pd(su[0] + half), _mm256_loadu_pd(su[1] + half), _mm256_loadu_pd(su[2] + half),
-            _mm256_loadu_pd(fs[0] + half), _mm256_loadu_pd(fs[1] + half), _mm256_loadu_pd(fs[2] + half)};
-}
+/// Lanes half .. half + 3 of the sums into su (x, y, z) and fs (x, y, z).
 [[gnu::target("arch=x86-64-v3"), gnu::always_inline]] inline void store_sums(const ForceSums& a,
                                                                              double (*su)[8], double (*fs)[8],
                                                                              int half) {
@@ -194,7 +188,8 @@ template <bool VarH, class FT>
     const ForceNode* nodes, const ForceNode& me, const std::uint32_t* pj, const FT* pf, std::uint32_t count,
     const avx512::ForceColumns& col, double* hh, double (*su)[8], double (*fs)[8]) {
     static_assert(sizeof(ForceNode) == 160 && alignof(ForceNode) >= 32, "quarters of 32 aligned bytes");
-    ForceSums lo = load_sums(su, fs, 0), hi = load_sums(su, fs, 4);
+    const __m256d z = _mm256_setzero_pd();  // the sums start at +0 here (the caller leaves them unset)
+    ForceSums lo{z, z, z, z, z, z}, hi{z, z, z, z, z, z};
     std::uint32_t s = 0;
     for (; s + 8 <= count; s += 8)
         force_group<VarH>(nodes, me, pj, pf, s, col, hh, lo),

@@ -175,11 +175,11 @@ struct ForceColumns {
     return _mm512_add_pd(_mm512_add_pd(_mm512_mul_pd(t0, ux), _mm512_mul_pd(t1, uy)), _mm512_mul_pd(t2, uz));
 }
 
-/// Pass 2's stage 1 for the first (count / 8) * 8 pairs (pj, pf) of `me`: fills the columns, and adds to
-/// the lanes of su the terms of sum_j V_j g_ij and to those of fs the terms of sum_j V_j T_j g_ij, pair k
-/// in lane k mod 8 (pair_lanes.hpp) as the scalar loop adds them; with VarH also each pair's mean smoothing
-/// length into hh. Returns the number of pairs done. The factors are doubles, or floats (single-precision
-/// pairs) widened exactly on load.
+/// Pass 2's stage 1 for the first (count / 8) * 8 pairs (pj, pf) of `me`: fills the columns, and writes to
+/// the lanes of su the sums of the terms of sum_j V_j g_ij and to those of fs the sums of the terms of sum_j
+/// V_j T_j g_ij, from +0, pair k in lane k mod 8 (pair_lanes.hpp) as the scalar loop adds them; with VarH
+/// also each pair's mean smoothing length into hh. Returns the number of pairs done. The factors are doubles,
+/// or floats (single-precision pairs) widened exactly on load.
 [[gnu::target("arch=x86-64-v4")]] inline __m512d load_factors(const double* p) {
     return _mm512_loadu_pd(p);
 }
@@ -195,8 +195,8 @@ template <bool VarH, class FT>
     const __m512d mx = _mm512_set1_pd(me.x), my = _mm512_set1_pd(me.y), mz = _mm512_set1_pd(me.z);
     const __m512d mvx = _mm512_set1_pd(me.vx), mvy = _mm512_set1_pd(me.vy), mvz = _mm512_set1_pd(me.vz);
     const __m512d mh = _mm512_set1_pd(me.h), half = _mm512_set1_pd(0.5);
-    __m512d sux = _mm512_loadu_pd(su[0]), suy = _mm512_loadu_pd(su[1]), suz = _mm512_loadu_pd(su[2]);
-    __m512d fsx = _mm512_loadu_pd(fs[0]), fsy = _mm512_loadu_pd(fs[1]), fsz = _mm512_loadu_pd(fs[2]);
+    // The sums start at +0 here and are written whole at the end (the caller leaves them unset).
+    __m512d sux = _mm512_setzero_pd(), suy = sux, suz = sux, fsx = sux, fsy = sux, fsz = sux;
     std::uint32_t s = 0;
     for (; s + 8 <= count; s += 8) {
         __m512d n[8], a[8], b[8], c[4];
