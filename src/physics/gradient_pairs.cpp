@@ -1,9 +1,9 @@
 /** @file
  *  @brief Pass 1 in two stages per particle: the pairs within the support are gathered into a contiguous
  *  scratch (scalar loads: gather instructions are slower on the CPUs measured, docs/performance.md), then
- *  one loop evaluates the kernel factors and another sums in 8 fixed lanes (pair_lanes.hpp), which the
- *  compiler maps onto whatever vector width the level has, so every level, and every thread count, gives
- *  the same bits. */
+ *  one loop evaluates the kernel factors and the next ones (B, then A) sum in 8 fixed lanes
+ *  (pair_lanes.hpp), which the compiler maps onto whatever vector width the level has, so every level, and
+ *  every thread count, gives the same bits. */
 #include "physics/gradient_pairs.hpp"
 
 #include "physics/gather_avx2.hpp"
