@@ -3,7 +3,8 @@
  *  (plastic zone, failed particles and ghosts present). Each benchmark reports time per particle
  *  ("per_particle" counter, inverted rate). The .../level:K variants run the pair loops and the neighbour
  *  build at a given instruction-set level (0 baseline, 1 x86-64-v3, 2 x86-64-v4; skipped where the CPU
- *  lacks it); the plain ones run the best level. Run: build/bench/kernels_bench [--benchmark_filter=...]. */
+ *  lacks it); the plain ones run the best level. The pair-once diagnostics are in pair_once_bench.cpp. Run:
+ *  build/bench/kernels_bench [--benchmark_filter=...]. */
 #include <benchmark/benchmark.h>
 
 #include <algorithm>
@@ -14,57 +15,15 @@
 #include "core/cell_grid.hpp"
 #include "core/isa.hpp"
 #include "core/neighbor_list.hpp"
-#include "io/config_builder.hpp"
-#include "io/deck.hpp"
-#include "io/deck_schema.hpp"
 #include "physics/constitutive.hpp"
 #include "physics/fracture.hpp"
-#include "physics/pair_terms.hpp"
 #include "physics/sph_passes.hpp"
 #include "physics/strength.hpp"
-#include "solver/initial_state.hpp"
-#include "solver/propagator.hpp"
+
+#include "bench_state.hpp"
 
 using namespace fragsph;
-
-namespace {
-/// The shared state: a propagator 200 steps into the N = 17269 impact at 0.6 km/s, in the default scheme
-/// or in the ls-dyna one (variable h).
-struct State {
-    RunConfig cfg;
-    Propagator prop;
-    explicit State(const char* scheme) : cfg(make_cfg(scheme)), prop(cfg.prop, make_initial_state(cfg)) {
-        for (int s = 0; s < 200; ++s) prop.step();
-    }
-    static RunConfig make_cfg(const char* scheme) {
-        Deck d = Deck::from_text(default_deck_text(), "bench");
-        d.set("body.diameter=6.35 mm");
-        d.set(std::string("sph.scheme=") + scheme);
-        d.resolve();
-        return prepare_run(d).cfg;
-    }
-};
-State& state() {
-    static State s("corrected");
-    return s;
-}
-State& state_ls_dyna() {
-    static State s("ls-dyna");
-    return s;
-}
-/// The level a ".../level:K" benchmark asks for; false (and the benchmark skipped) if the CPU lacks it.
-bool level_of(benchmark::State& st, Isa& isa) {
-    isa = static_cast<Isa>(st.range(0));
-    for (Isa s : supported_isas())
-        if (s == isa) return true;
-    st.SkipWithError("this CPU lacks the instruction-set level");
-    return false;
-}
-void per_particle(benchmark::State& st, std::size_t n) {
-    st.counters["per_particle"] = benchmark::Counter(
-        static_cast<double>(n), benchmark::Counter::kIsIterationInvariantRate | benchmark::Counter::kInvert);
-}
-}  // namespace
+using namespace fragsph::bench;
 
 static void neighbor_search(benchmark::State& st, Isa isa) {
     State& s = state();
@@ -142,83 +101,6 @@ static void BM_ForcePassCachedRecords(benchmark::State& st) {
     per_particle(st, n);
 }
 BENCHMARK(BM_ForcePassCachedRecords)->Unit(benchmark::kMillisecond);
-
-/// Diagnostic: pass 2 with each pair evaluated once (the performance issue's pair-once lever), as a plain
-/// serial scalar loop over half lists (j > i, and every ghost pair) built once outside the timing: the
-/// stress term (T_i + T_j) g and Monaghan's viscosity of the pair, added to i and, with the opposite sign
-/// and i's volume and mass, to j. It has no fixed reduction order and no lanes, so it is the best case
-/// of that scheme's arithmetic on one thread, to set against BM_ForcePass (per side, in lanes); results
-/// are not compared (docs/performance.md, "Each pair once, measured").
-static void BM_ForcePassPairOnce(benchmark::State& st) {
-    State& s = state();
-    Particles P = s.prop.particles();
-    const SphParams& sp = s.cfg.prop.sph;
-    PassWorkspace ws;
-    gradient_pass(P, s.prop.neighbors(), sp, ws);
-    Field mu;
-    force_pass(P, sp, ws, mu, 0.0, best_isa());  // fills the records
-    const std::size_t n = P.n_real;
-    std::vector<std::size_t> off{0};
-    std::vector<double> hf;
-    std::vector<std::uint32_t> hj;
-    for (std::size_t i = 0; i < n; ++i) {
-        const PairSpan ps = ws.pairs(i);
-        const std::vector<std::uint32_t> pj = ps.indices();
-        for (std::uint32_t t = 0; t < ps.n; ++t)
-            if (pj[t] >= n || pj[t] > i) hf.push_back(ps.factor(t)), hj.push_back(pj[t]);
-        off.push_back(hf.size());
-    }
-    const ForceNode* R = ws.records.force();
-    const double h = sp.kernel.h, eta2 = sp.av_eta * sp.av_eta * h * h;
-    std::vector<double> fs(3 * n), fv(3 * n), heat(n), mux(n);
-    for (auto _ : st) {
-        std::fill(fs.begin(), fs.end(), 0.0), std::fill(fv.begin(), fv.end(), 0.0);
-        std::fill(heat.begin(), heat.end(), 0.0), std::fill(mux.begin(), mux.end(), 0.0);
-        for (std::size_t i = 0; i < n; ++i) {
-            const ForceNode& a = R[i];
-            double sx = 0, sy = 0, sz = 0, vx = 0, vy = 0, vz = 0, q = 0, m = 0;
-            for (std::size_t t = off[i]; t < off[i + 1]; ++t) {
-                const std::uint32_t j = hj[t];
-                const ForceNode& b = R[j];
-                const double dx = a.x - b.x, dy = a.y - b.y, dz = a.z - b.z, f = hf[t];
-                const double gx = dx * f, gy = dy * f, gz = dz * f;
-                double Fx = 0, Fy = 0, Fz = 0;
-                add_stress_pair(a.T, b.T, 1.0, gx, gy, gz, Fx, Fy, Fz);
-                sx += b.vol * Fx, sy += b.vol * Fy, sz += b.vol * Fz;
-                const double dvx = a.vx - b.vx, dvy = a.vy - b.vy, dvz = a.vz - b.vz;
-                const double vr = dvx * dx + dvy * dy + dvz * dz;
-                double Pi = 0.0, w = 0.0, mu_pair = 0.0;
-                if (vr < 0.0) {
-                    const auto [mu_ij, Pij] =
-                        monaghan_viscosity(h, eta2, sp.av_alpha, sp.av_beta, vr, dx * dx + dy * dy + dz * dz,
-                                           a.cs, b.cs, a.rho, b.rho, 1.0);
-                    Pi = Pij, w = 0.5 * Pij * (dvx * gx + dvy * gy + dvz * gz);
-                    mu_pair = -mu_ij, m = std::max(m, mu_pair);
-                    vx += b.mass * Pi * gx, vy += b.mass * Pi * gy, vz += b.mass * Pi * gz, q += b.mass * w;
-                }
-                if (j < n) {  // the pair's other side
-                    fs[3 * j] -= a.vol * Fx, fs[3 * j + 1] -= a.vol * Fy, fs[3 * j + 2] -= a.vol * Fz;
-                    fv[3 * j] -= a.mass * Pi * gx, fv[3 * j + 1] -= a.mass * Pi * gy;
-                    fv[3 * j + 2] -= a.mass * Pi * gz;
-                    heat[j] += a.mass * w;
-                    mux[j] = std::max(mux[j], mu_pair);
-                }
-            }
-            fs[3 * i] += sx, fs[3 * i + 1] += sy, fs[3 * i + 2] += sz;
-            fv[3 * i] += vx, fv[3 * i + 1] += vy, fv[3 * i + 2] += vz;
-            heat[i] += q, mux[i] = std::max(mux[i], m);
-        }
-        for (std::size_t i = 0; i < n; ++i) {
-            const double r = 1.0 / R[i].rho;
-            P.acc.x[i] = fs[3 * i] * r - fv[3 * i], P.acc.y[i] = fs[3 * i + 1] * r - fv[3 * i + 1];
-            P.acc.z[i] = fs[3 * i + 2] * r - fv[3 * i + 2], P.de[i] = heat[i];
-        }
-        benchmark::DoNotOptimize(P.acc.x.data());
-    }
-    st.counters["pairs_per_particle"] = static_cast<double>(hf.size()) / static_cast<double>(n);
-    per_particle(st, n);
-}
-BENCHMARK(BM_ForcePassPairOnce)->Unit(benchmark::kMillisecond);
 
 static void BM_ConstitutiveAndFracture(benchmark::State& st) {
     State& s = state();
