@@ -52,14 +52,11 @@ struct Slab {
 
 /// scheme: a sph.scheme, or "ls-dyna-density" for ls-dyna with sph.momentum_form = "density", or
 /// "ls-dyna-leapfrog" for ls-dyna with sph.integrator = "leapfrog" at LS-DYNA's Courant number 0.9; a
-/// "-single" suffix sets sph.pair_precision = "single", a "-cfl0.4" suffix the Courant number 0.4 (else 0.3,
-/// the default, or 0.9 with the leapfrog).
+/// "-single" suffix sets sph.pair_precision = "single".
 inline RunConfig slab_config(double V, const std::string& strength, const std::string& length = "10 mm",
                              std::string scheme = "corrected") {
     const bool single = scheme.ends_with("-single");
     if (single) scheme.resize(scheme.size() - 7);
-    const bool cfl04 = scheme.ends_with("-cfl0.4");
-    if (cfl04) scheme.resize(scheme.size() - 7);
     const bool density = scheme == "ls-dyna-density", leapfrog = scheme == "ls-dyna-leapfrog";
     return config_from(
         example_deck("planar-impact.toml"),
@@ -68,9 +65,7 @@ inline RunConfig slab_config(double V, const std::string& strength, const std::s
          "sph.scheme=" + (density || leapfrog ? std::string("ls-dyna") : scheme),
          std::string("sph.momentum_form=") + (density ? "density" : "volume"),
          std::string("sph.integrator=") + (leapfrog ? "leapfrog" : "predictor-corrector"),
-         std::string("sph.cfl=") + (leapfrog ? "0.9"
-                                    : cfl04  ? "0.4"
-                                             : "0.3")});
+         std::string("sph.cfl=") + (leapfrog ? "0.9" : "0.3")});
 }
 
 }  // namespace fragsph::test

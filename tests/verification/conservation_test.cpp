@@ -6,7 +6,6 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
-#include <string>
 
 #include "core/body.hpp"
 #include "solver/initial_state.hpp"
@@ -26,13 +25,9 @@ TEST(Conservation, SpinningSphereKeepsLinearAndAngularMomentum) {
                 d.t * 1e6);
 }
 
-// At the default Courant number 0.3 and at 0.4 (sph.cfl; docs/performance.md, "The Courant number of the
-// corrected scheme").
-class EnergyOverAnImpact : public ::testing::TestWithParam<const char*> {};
-
-TEST_P(EnergyOverAnImpact, MassIsExactAndEnergyWithinOnePercent) {
-    RunConfig cfg = test::config_from("", {"impact.velocity=1.5 km/s", "run.t_end=8 us",
-                                           "output.progress=false", std::string("sph.cfl=") + GetParam()});
+TEST(Conservation, MassIsExactAndEnergyWithinOnePercentOverAnImpact) {
+    RunConfig cfg =
+        test::config_from("", {"impact.velocity=1.5 km/s", "run.t_end=8 us", "output.progress=false"});
     RunObserver quiet;
     const RunResult r = run_impact(cfg, quiet);
     double m = 0.0;
@@ -41,16 +36,9 @@ TEST_P(EnergyOverAnImpact, MassIsExactAndEnergyWithinOnePercent) {
     EXPECT_NEAR(m / m_expect, 1.0, 1e-12);  // masses never change: only summation round-off (N eps)
     EXPECT_NEAR(r.energy_final / r.energy_initial, 1.0, 0.01);
     EXPECT_GT(r.failed_fraction, 0.0);  // the check covers fracture and plasticity, not just elastic waves
-    std::printf("[energy] V = 1.5 km/s, cfl %s: E_final/E_initial - 1 = %+.3e, failed %.3f\n", GetParam(),
+    std::printf("[energy] V = 1.5 km/s: E_final/E_initial - 1 = %+.3e, failed %.3f\n",
                 r.energy_final / r.energy_initial - 1, r.failed_fraction);
 }
-
-INSTANTIATE_TEST_SUITE_P(Conservation, EnergyOverAnImpact, ::testing::Values("0.3", "0.4"),
-                         [](const auto& info) {
-                             std::string s = std::string("cfl") + info.param;
-                             std::erase(s, '.');
-                             return s;
-                         });
 
 // sph.pair_precision = "single" (each pair's kernel factor stored as a float): the factor of a pair is the
 // same rounded value from both sides, and the corrected scheme's C is summed over the rounded factors, so

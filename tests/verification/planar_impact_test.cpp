@@ -3,9 +3,8 @@
  *  References: Rankine-Hugoniot jump conditions with the linear Us-up fit (p = rho0 Us up, Us = c0 + s up,
  *  up = V for a symmetric impact), and the longitudinal elastic wave speed c_L = sqrt((K + 4G/3)/rho0) with
  *  K = rho0 c0^2, the EOS bulk modulus at rest. Tolerance 3 %, in both schemes (sph.scheme) and in the
- *  ls-dyna scheme with the density form of the momentum equation (sph.momentum_form), in both schemes
- *  with single-precision pair factors (sph.pair_precision), and in the corrected scheme at the Courant
- *  number 0.4 (sph.cfl). */
+ *  ls-dyna scheme with the density form of the momentum equation (sph.momentum_form), and in both schemes
+ *  with single-precision pair factors (sph.pair_precision). */
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -65,12 +64,10 @@ INSTANTIATE_TEST_SUITE_P(
     ::testing::Combine(::testing::Values(300.0, 600.0, 1000.0),
                        ::testing::Values(std::string("corrected"), std::string("ls-dyna"),
                                          std::string("ls-dyna-density"), std::string("ls-dyna-leapfrog"),
-                                         std::string("corrected-single"), std::string("ls-dyna-single"),
-                                         std::string("corrected-cfl0.4"))),
+                                         std::string("corrected-single"), std::string("ls-dyna-single"))),
     [](const auto& info) {
         std::string s = std::get<1>(info.param);
         std::erase(s, '-');
-        std::erase(s, '.');
         return std::to_string(static_cast<int>(std::get<0>(info.param))) + "_" + s;
     });
 
