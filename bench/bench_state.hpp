@@ -40,11 +40,16 @@ inline State& state_ls_dyna() {
     static State s("ls-dyna");
     return s;
 }
+/// Whether this CPU runs the instruction-set level isa.
+inline bool cpu_has(Isa isa) {
+    for (Isa s : supported_isas())
+        if (s == isa) return true;
+    return false;
+}
 /// The level a ".../level:K" benchmark asks for; false (and the benchmark skipped) if the CPU lacks it.
 inline bool level_of(benchmark::State& st, Isa& isa) {
     isa = static_cast<Isa>(st.range(0));
-    for (Isa s : supported_isas())
-        if (s == isa) return true;
+    if (cpu_has(isa)) return true;
     st.SkipWithError("this CPU lacks the instruction-set level");
     return false;
 }

@@ -7,9 +7,7 @@
  *  build/bench/kernels_bench [--benchmark_filter=...]. */
 #include <benchmark/benchmark.h>
 
-#include <algorithm>
-#include <string>
-#include <vector>
+#include <cstdint>
 
 #include "analysis/fragments.hpp"
 #include "core/cell_grid.hpp"

@@ -122,18 +122,18 @@ static void BM_ForcePassPairOnce(benchmark::State& st) {
                     vx += b.mass * Pi * gx, vy += b.mass * Pi * gy, vz += b.mass * Pi * gz, q += b.mass * w;
                 }
                 if (j < n) {  // the pair's other side
-                    double* b = o.at(j);
-                    b[Sums::FS] -= a.vol * Fx, b[Sums::FS + 1] -= a.vol * Fy, b[Sums::FS + 2] -= a.vol * Fz;
-                    b[Sums::FV] -= a.mass * Pi * gx, b[Sums::FV + 1] -= a.mass * Pi * gy;
-                    b[Sums::FV + 2] -= a.mass * Pi * gz;
-                    b[Sums::HEAT] += a.mass * w;
-                    b[Sums::MUX] = std::max(b[Sums::MUX], mu_pair);
+                    double* r = o.at(j);
+                    r[Sums::FS] -= a.vol * Fx, r[Sums::FS + 1] -= a.vol * Fy, r[Sums::FS + 2] -= a.vol * Fz;
+                    r[Sums::FV] -= a.mass * Pi * gx, r[Sums::FV + 1] -= a.mass * Pi * gy;
+                    r[Sums::FV + 2] -= a.mass * Pi * gz;
+                    r[Sums::HEAT] += a.mass * w;
+                    r[Sums::MUX] = std::max(r[Sums::MUX], mu_pair);
                 }
             }
-            double* b = o.at(i);
-            b[Sums::FS] += sx, b[Sums::FS + 1] += sy, b[Sums::FS + 2] += sz;
-            b[Sums::FV] += vx, b[Sums::FV + 1] += vy, b[Sums::FV + 2] += vz;
-            b[Sums::HEAT] += q, b[Sums::MUX] = std::max(b[Sums::MUX], m);
+            double* r = o.at(i);
+            r[Sums::FS] += sx, r[Sums::FS + 1] += sy, r[Sums::FS + 2] += sz;
+            r[Sums::FV] += vx, r[Sums::FV + 1] += vy, r[Sums::FV + 2] += vz;
+            r[Sums::HEAT] += q, r[Sums::MUX] = std::max(r[Sums::MUX], m);
         }
         benchmark::DoNotOptimize(o.v.data());
     }
@@ -297,9 +297,7 @@ enum Col { DX, DY, DZ, DVX, DVY, DVZ, F, CS, RHO, MASS, VOL, FX, FY, FZ, PGX, PG
 
 /// The production pass's structure on half lists, at the AVX2 level.
 static void BM_ForcePassPairOnceLanes(benchmark::State& st) {
-    bool v3 = false;
-    for (Isa s : supported_isas()) v3 = v3 || s == Isa::V3;
-    if (!v3) {
+    if (!cpu_has(Isa::V3)) {
         st.SkipWithError("this CPU lacks AVX2");
         return;
     }
