@@ -34,53 +34,95 @@ namespace fragsph::avx2 {
     transpose4(r, c);
 }
 
-/// As avx512::gather_pairs, for the first (count / 4) * 4 listed neighbours. PairSupport (variable h
-/// without contact planes, where GradientNode::aux holds h): a pair is kept within its own support,
-/// r2 <= (h_i + h_j)^2 (1 + 1e-9), as the scalar loop keeps it, not within skip_r2, and its mean h
-/// 0.5 (h_i + h_j) goes to col.hh.
-template <bool Contact, bool PairSupport, bool Indices>
-[[gnu::target("arch=x86-64-v3")]] inline std::uint32_t gather_pairs(
-    const GradientNode* nodes, const GradientNode& me, const std::uint32_t* idx, std::uint32_t count,
-    double skip_r2, const avx512::PairColumns& col, std::uint32_t* pj, std::uint32_t m, std::uint64_t* bits) {
-    const __m256d mx = _mm256_set1_pd(me.x), my = _mm256_set1_pd(me.y), mz = _mm256_set1_pd(me.z);
-    const __m256d mvx = _mm256_set1_pd(me.vx), mvy = _mm256_set1_pd(me.vy), mvz = _mm256_set1_pd(me.vz);
-    const __m256d skip = _mm256_set1_pd(skip_r2), two = _mm256_set1_pd(2.0), one = _mm256_set1_pd(1.0);
-    const __m256d mc2 = _mm256_set1_pd(me.aux - 2.0);
-    const __m256d mh = _mm256_set1_pd(me.aux), margin = _mm256_set1_pd(1.0 + 1e-9);
-    const __m256d half = _mm256_set1_pd(0.5);
-    for (std::uint32_t s = 0; s + 4 <= count; s += 4) {
+/// The broadcast fields of particle i that both sweeps of pass 1's stage 1 subtract from.
+struct Own {
+    __m256d x, y, z, h;
+};
+
+/// The support test of four listed neighbours from their positions (and h) alone: dx, dy, dz, r2 and, with
+/// PairSupport, h_i + h_j, by the operations, in the order, of the scalar loop.
+struct SupportTest {
+    __m256d dx, dy, dz, r2, hs;
+};
+template <bool PairSupport>
+[[gnu::target("arch=x86-64-v3"), gnu::always_inline]] inline SupportTest support_test(
+    const double* const rec[4], const Own& me) {
+    __m256d r[4], c[4];
+    for (int q = 0; q < 4; ++q) r[q] = _mm256_load_pd(rec[q]);
+    transpose4(r, c);  // x y z (vx unused: its permute is dropped)
+    SupportTest t;
+    t.dx = _mm256_sub_pd(me.x, c[0]), t.dy = _mm256_sub_pd(me.y, c[1]), t.dz = _mm256_sub_pd(me.z, c[2]);
+    t.r2 = _mm256_add_pd(_mm256_add_pd(_mm256_mul_pd(t.dx, t.dx), _mm256_mul_pd(t.dy, t.dy)),
+                         _mm256_mul_pd(t.dz, t.dz));
+    t.hs = _mm256_setzero_pd();
+    if constexpr (PairSupport) {  // aux, each record's last double: the upper halves of the second quarters
+        for (int q = 0; q < 4; ++q) r[q] = _mm256_load_pd(rec[q] + 4);
+        const __m256d a01 = _mm256_unpackhi_pd(r[0], r[1]), a23 = _mm256_unpackhi_pd(r[2], r[3]);
+        t.hs = _mm256_add_pd(me.h, _mm256_permute2f128_pd(a01, a23, 0x31));
+    }
+    return t;
+}
+
+/// As avx512::gather_pairs, for the first (count / 4) * 4 listed neighbours of particle i, in two sweeps.
+/// The first tests each listed neighbour's support from its position (and h) and packs the kept ones'
+/// indices to pj (one in-lane permutation of four indices); the second transposes the kept neighbours'
+/// records straight into the columns, four pairs at a time, forming their differences again by the same
+/// operations (the same bits). One sweep that packed the nine columns of every listed group (a
+/// lane-crossing permutation each) was bound by the shuffle pipe (docs/performance.md). pj needs room for
+/// count + 4 indices: the last group is padded with i's own record, whose columns the caller overwrites.
+/// PairSupport (variable h without contact planes, where GradientNode::aux holds h): a pair is kept within
+/// its own support, r2 <= (h_i + h_j)^2 (1 + 1e-9), as the scalar loop keeps it, not within skip_r2, and
+/// its mean h 0.5 (h_i + h_j) goes to col.hh. The columns' addresses are held in locals: the unaligned
+/// stores may alias anything, so GCC would reload them from col after each.
+template <bool Contact, bool PairSupport>
+[[gnu::target("arch=x86-64-v3")]] inline std::uint32_t gather_pairs(const GradientNode* nodes,
+                                                                    std::uint32_t i, const std::uint32_t* idx,
+                                                                    std::uint32_t count, double skip_r2,
+                                                                    const avx512::PairColumns& col,
+                                                                    std::uint32_t* pj, std::uint64_t* bits) {
+    const GradientNode me = nodes[i];
+    const Own own{_mm256_set1_pd(me.x), _mm256_set1_pd(me.y), _mm256_set1_pd(me.z), _mm256_set1_pd(me.aux)};
+    const __m256d skip = _mm256_set1_pd(skip_r2), margin = _mm256_set1_pd(1.0 + 1e-9);
+    std::size_t m = 0;
+    const std::size_t whole = count / 4 * 4;
+    for (std::size_t s = 0; s < whole; s += 4) {
+        const std::uint32_t* js = idx + s;
         const double* rec[4];
-        for (int q = 0; q < 4; ++q) rec[q] = &nodes[idx[s + q]].x;
+        for (int q = 0; q < 4; ++q) rec[q] = &nodes[js[q]].x;
+        const SupportTest t = support_test<PairSupport>(rec, own);
+        const __m256d lim = PairSupport ? _mm256_mul_pd(_mm256_mul_pd(t.hs, t.hs), margin) : skip;
+        const int keep = _mm256_movemask_pd(_mm256_cmp_pd(t.r2, lim, _CMP_NGT_UQ));  // !(r2 > lim)
+        m += put_kept(pj + m, keep, _mm_loadu_si128(reinterpret_cast<const __m128i*>(js)));
+        bits[s / 64] |= static_cast<std::uint64_t>(keep) << (s % 64);  // s is a multiple of 4
+    }
+    for (std::size_t q = 0; q < 4; ++q) pj[m + q] = i;
+    double *X = col.x, *Y = col.y, *Z = col.z, *R2 = col.r2, *U = col.u, *V = col.v, *W = col.w;
+    double *VOL = col.vol, *HH = col.hh, *CW = col.cw;
+    const __m256d mvx = _mm256_set1_pd(me.vx), mvy = _mm256_set1_pd(me.vy), mvz = _mm256_set1_pd(me.vz);
+    const __m256d two = _mm256_set1_pd(2.0), one = _mm256_set1_pd(1.0), mc2 = _mm256_set1_pd(me.aux - 2.0);
+    const __m256d half = _mm256_set1_pd(0.5);
+    for (std::size_t k = 0; k < m; k += 4) {
+        const std::uint32_t* jk = pj + k;
+        const double* rec[4];
+        for (int q = 0; q < 4; ++q) rec[q] = &nodes[jk[q]].x;
         __m256d a[4], b[4];
         quarter(rec, 0, a);  // x y z vx
         quarter(rec, 1, b);  // vy vz vol aux
-        const __m256d dx = _mm256_sub_pd(mx, a[0]), dy = _mm256_sub_pd(my, a[1]),
-                      dz = _mm256_sub_pd(mz, a[2]);
+        const __m256d dx = _mm256_sub_pd(own.x, a[0]), dy = _mm256_sub_pd(own.y, a[1]),
+                      dz = _mm256_sub_pd(own.z, a[2]);
         const __m256d r2 =
             _mm256_add_pd(_mm256_add_pd(_mm256_mul_pd(dx, dx), _mm256_mul_pd(dy, dy)), _mm256_mul_pd(dz, dz));
-        __m256d lim = skip, hs = mh;
-        if constexpr (PairSupport) {
-            hs = _mm256_add_pd(mh, b[3]);
-            lim = _mm256_mul_pd(_mm256_mul_pd(hs, hs), margin);
-        }
-        const int keep = _mm256_movemask_pd(_mm256_cmp_pd(r2, lim, _CMP_NGT_UQ));  // !(r2 > lim)
-        const __m256i order = double_order(keep);
-        if constexpr (PairSupport) put_kept(col.hh + m, order, _mm256_mul_pd(half, hs));
-        put_kept(col.x + m, order, dx), put_kept(col.y + m, order, dy), put_kept(col.z + m, order, dz);
-        put_kept(col.r2 + m, order, r2), put_kept(col.u + m, order, _mm256_sub_pd(a[3], mvx));
-        put_kept(col.v + m, order, _mm256_sub_pd(b[0], mvy)),
-            put_kept(col.w + m, order, _mm256_sub_pd(b[1], mvz));
-        put_kept(col.vol + m, order, b[2]);
+        _mm256_storeu_pd(X + k, dx), _mm256_storeu_pd(Y + k, dy), _mm256_storeu_pd(Z + k, dz);
+        _mm256_storeu_pd(R2 + k, r2), _mm256_storeu_pd(U + k, _mm256_sub_pd(a[3], mvx));
+        _mm256_storeu_pd(V + k, _mm256_sub_pd(b[0], mvy)), _mm256_storeu_pd(W + k, _mm256_sub_pd(b[1], mvz));
+        _mm256_storeu_pd(VOL + k, b[2]);
+        if constexpr (PairSupport) _mm256_storeu_pd(HH + k, _mm256_mul_pd(half, _mm256_add_pd(own.h, b[3])));
         if constexpr (Contact) {
             const __m256d held = _mm256_cmp_pd(b[3], two, _CMP_GE_OQ);
-            put_kept(col.cw + m, order, _mm256_blendv_pd(_mm256_mul_pd(b[3], mc2), one, held));
+            _mm256_storeu_pd(CW + k, _mm256_blendv_pd(_mm256_mul_pd(b[3], mc2), one, held));
         }
-        if constexpr (Indices)
-            put_kept(pj + m, keep, _mm_loadu_si128(reinterpret_cast<const __m128i*>(idx + s)));
-        m += static_cast<std::uint32_t>(std::popcount(static_cast<unsigned>(keep)));
-        bits[s / 64] |= static_cast<std::uint64_t>(keep) << (s % 64);  // s is a multiple of 4
     }
-    return m;
+    return static_cast<std::uint32_t>(m);
 }
 
 /// As avx512::compact_pairs, four pairs at a time: the factors F != 0 to pf, packed to the front.

@@ -84,7 +84,9 @@ template <bool Contact, KernelKind K, int Level, bool VarH, bool Single, bool Co
     // The gathered pairs' indices, for h_j: with variable h and contact planes only (without them the records
     // carry h, and stage 1 forms each pair's mean h from them).
     constexpr bool Indices = VarH && !PairSupport;
-    if (Indices && scr.j.size() < cap) scr.j.resize(cap);
+    // The AVX2 level's stage 1 packs the kept indices in its first sweep whatever the scheme
+    // (gather_avx2.hpp).
+    if ((Indices || Level == 3) && scr.j.size() < cap) scr.j.resize(cap);
     std::uint32_t* J = scr.j.data();
     // The keep bits of i's list, in the pair block: stage 1 sets those of the pairs it gathers, and those
     // whose factor turns out 0 are cleared after stage 2.
@@ -105,8 +107,8 @@ template <bool Contact, KernelKind K, int Level, bool VarH, bool Single, bool Co
         s = s1;
     } else if constexpr (Level == 3) {
         const avx512::PairColumns col{X, Y, Z, U, V, W, VOL, R2, CW, HH};
-        m = avx2::gather_pairs<Contact, PairSupport, Indices>(nodes, me, idx + s0, s1 - s0, skip_r2, col, J,
-                                                              0, bits);
+        m = avx2::gather_pairs<Contact, PairSupport>(nodes, static_cast<std::uint32_t>(i), idx + s0, s1 - s0,
+                                                     skip_r2, col, J, bits);
         s = s0 + (s1 - s0) / 4 * 4;
     }
 #endif

@@ -57,6 +57,22 @@ Set jittered_sphere(KernelKind kind, bool contact = false) {
     s.nl.build(s.P, g, reach);
     return s;
 }
+/// Variable h (SphParams::variable_h): each real's h drawn from [1, 1.4] h0 (a ghost's is its source's),
+/// and the lists rebuilt to twice the largest h with a skin of 0.1.
+void vary_h(Set& s, unsigned seed) {
+    const double h0 = s.sp.kernel.h;
+    std::mt19937_64 rng(seed);
+    std::uniform_real_distribution<double> u(1.0, 1.4);
+    const std::size_t n = s.P.n_real;
+    s.P.h.resize(s.P.size());
+    for (std::size_t i = 0; i < n; ++i) s.P.h[i] = h0 * u(rng);
+    for (std::size_t g = 0; g < s.P.n_ghost(); ++g) s.P.h[n + g] = s.P.h[s.P.ghost_src[g]];
+    s.sp.variable_h = true, s.sp.h_min = 0.2, s.sp.h_max = 2.0;
+    const double reach = 1.1 * 2.0 * *std::max_element(s.P.h.begin(), s.P.h.end());
+    CellGrid g;
+    g.build(s.P.r.x, s.P.r.y, s.P.r.z, reach);
+    s.nl.build(s.P, g, reach);
+}
 template <class T>
 bool same_bits(const std::vector<T>& a, const std::vector<T>& b) {
     return a.size() == b.size() && std::memcmp(a.data(), b.data(), a.size() * sizeof(T)) == 0;
@@ -168,6 +184,21 @@ TEST(IsaLevels, GradientPassGivesTheSameBitsAtEveryLevel) {
     }
 }
 
+// Variable h with a contact plane: the records carry the contact weight, not h, so stage 1 keeps the pairs
+// within the largest support, gathers their indices and forms each pair's mean h from P.h after it (the
+// AVX2 level's first sweep packs those indices for its second): the same bits at every level.
+TEST(IsaLevels, VariableHWithAContactPlaneGivesTheSameBitsAtEveryLevel) {
+    Set s = jittered_sphere(KernelKind::CubicSpline, true);
+    ASSERT_GT(s.P.n_ghost(), 0u);
+    vary_h(s, 5);
+    PassWorkspace ref_ws;
+    gradient_pass_at_every_level(s, ref_ws);
+    const std::size_t n = s.P.n_real;
+    std::size_t pairs = 0;
+    for (std::size_t i = 0; i < n; ++i) pairs += ref_ws.pairs(i).n;
+    EXPECT_GT(pairs, 40 * n);  // the pairs were gathered (~50 a particle within the mean support)
+}
+
 // The sums themselves, pair by pair in list order: B_i = sum_j V_j (r_j - r_i) (x) grad_i W_ij, and the
 // compacted pairs are exactly the listed ones within the support, in list order.
 TEST(IsaLevels, GradientPassMatchesAPlainPairLoop) {
@@ -215,16 +246,7 @@ TEST(IsaLevels, ContactPairsThatLetGoAreDroppedFromThePairs) {
 // the same bits at every level.
 TEST(IsaLevels, VariableHPassesKeepEachPairWithinItsOwnSupport) {
     Set s = jittered_sphere(KernelKind::CubicSpline);
-    const double h0 = s.sp.kernel.h;
-    std::mt19937_64 rng(7);
-    std::uniform_real_distribution<double> u(1.0, 1.4);
-    s.P.h.resize(s.P.size());
-    for (double& h : s.P.h) h = h0 * u(rng);
-    s.sp.variable_h = true, s.sp.h_min = 0.2, s.sp.h_max = 2.0;
-    const double reach = 1.1 * 2.0 * *std::max_element(s.P.h.begin(), s.P.h.end());
-    CellGrid g;
-    g.build(s.P.r.x, s.P.r.y, s.P.r.z, reach);
-    s.nl.build(s.P, g, reach);
+    vary_h(s, 7);
     PassWorkspace ref_ws;
     const Particles ref = gradient_pass_at_every_level(s, ref_ws);
     const Kernel& k = s.sp.kernel;
