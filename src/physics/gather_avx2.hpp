@@ -1,7 +1,8 @@
 /** @file
- *  @brief Stage 1 of pass 1 (gradient_pairs.cpp) at the AVX2 level (x86-64-v3): the listed neighbours four
- *  at a time, each 64-byte record loaded as two halves and transposed (4 x 4) into columns; the pairs within
- *  the support are packed to the front by permutations from a 16-entry table, AVX2 having no compress. The
+ *  @brief Stage 1 of pass 1 (gradient_pairs.cpp) at the AVX2 level (x86-64-v3), in two sweeps over the
+ *  list: the listed neighbours four at a time tested against the support from their positions (and h), the
+ *  kept ones' indices packed to the front by a permutation from a 16-entry table (AVX2 having no compress);
+ *  then the kept neighbours' 64-byte records loaded as two halves and transposed (4 x 4) into columns. The
  *  same IEEE operations in the same order as the scalar loop and the same pairs in the same order, so every
  *  level gives the same bits (test IsaLevels). Pass 2's stage 1 (gather_force) likewise: four records at a
  *  time in five quarters, the per-pair terms in vectors, added to lanes 0-3 or 4-7 of the stress sums.
