@@ -45,7 +45,8 @@ void CellGrid::build(std::span<const double> x, std::span<const double> y, std::
         keys_[i] = key(cell_coord(x[i], inv), cell_coord(y[i], inv), cell_coord(z[i], inv));
 
     order_.resize(n);
-    if (!count_sort()) {
+    BoxCounts box;
+    if (!count_sort(box)) {
         std::iota(order_.begin(), order_.end(), 0u);
         // (key, index) is a total order, so the two halves sorted side by side and merged give exactly the
         // serial sort.
@@ -85,6 +86,21 @@ void CellGrid::build(std::span<const double> x, std::span<const double> y, std::
 
     const std::size_t nc = cell_start_.size() - 1;
     columns_.resize(9 * nc);
+    if (!box.end.empty()) {
+        // The columns from the counting sort's box: the slots before a cell are its prefix count, the
+        // same slots the searches below find (the box holds every point, in key order).
+#pragma omp parallel for schedule(static)
+        for (std::size_t c = 0; c < nc; ++c) {
+            const auto [ix, iy, iz] = coords(sorted_keys_[cell_start_[c]]);
+            int k = 0;
+            for (int dz = -1; dz <= 1; ++dz)
+                for (int dy = -1; dy <= 1; ++dy, ++k)
+                    columns_[9 * c + k] = {
+                        box.first_at(ix - 1, iy + dy, iz + dz), box.first_at(ix, iy + dy, iz + dz),
+                        box.first_at(ix + 1, iy + dy, iz + dz), box.first_at(ix + 2, iy + dy, iz + dz)};
+        }
+        return;
+    }
 #pragma omp parallel for schedule(static)
     for (std::size_t c = 0; c < nc; ++c) {
         const auto [ix, iy, iz] = coords(sorted_keys_[cell_start_[c]]);
@@ -100,6 +116,21 @@ void CellGrid::build(std::span<const double> x, std::span<const double> y, std::
                 columns_[9 * c + k] = {slot(lo), slot(mid_lo), slot(mid_hi), slot(hi)};
             }
     }
+}
+
+std::uint32_t CellGrid::BoxCounts::first_at(std::int64_t x, std::int64_t y, std::int64_t z) const {
+    const std::int64_t X = x - lo[0], Y = y - lo[1], Z = z - lo[2];
+    const std::int64_t nx = dim[0], ny = dim[1], nz = dim[2];
+    if (Z < 0) return 0;
+    if (Z >= nz) return end.back();
+    std::int64_t b;  // the first box cell at or after (x, y, z) in key order
+    if (Y < 0)
+        b = Z * ny * nx;
+    else if (Y >= ny)
+        b = (Z + 1) * ny * nx;
+    else
+        b = (Z * ny + Y) * nx + std::clamp<std::int64_t>(X, 0, nx);
+    return b == 0 ? 0 : end[static_cast<std::size_t>(b - 1)];
 }
 
 std::uint32_t CellGrid::reach_ranges(std::uint32_t i, double r2max, Range near[9]) const {
@@ -137,7 +168,7 @@ std::uint32_t CellGrid::reach_ranges(std::uint32_t i, double r2max, Range near[9
     return si;
 }
 
-bool CellGrid::count_sort() {
+bool CellGrid::count_sort(BoxCounts& box) {
     // While the points are compact (the body before it breaks up, when the lists are rebuilt most), a
     // counting sort over the box of their cells: the box's cells numbered in key order (x fastest) and the
     // points placed in index order, so it gives the (key, index) order of the sort, in O(n + cells).
@@ -156,11 +187,16 @@ bool CellGrid::count_sort() {
         return (((k >> 42) - lo[2]) * ny + (((k >> 21) & kAxisMask) - lo[1])) * nx +
                ((k & kAxisMask) - lo[0]);
     };
-    // A temporary, unlike the sort's merge buffer: kept, it would hold up to 16 B a particle between builds.
-    std::vector<std::uint32_t> start(nx * ny * nz + 1, 0);
+    // A temporary of the build, unlike the sort's merge buffer: kept, it would hold up to 16 B a particle
+    // between builds. After the placement start[b] is the end of box cell b (the start of b + 1).
+    std::vector<std::uint32_t>& start = box.end;
+    start.assign(nx * ny * nz + 1, 0);
     for (const std::uint64_t k : keys_) ++start[cell(k) + 1];
     std::partial_sum(start.begin(), start.end(), start.begin());
     for (std::size_t i = 0; i < n; ++i) order_[start[cell(keys_[i])]++] = static_cast<std::uint32_t>(i);
+    box.lo = {static_cast<std::int64_t>(lo[0]) - kOffset, static_cast<std::int64_t>(lo[1]) - kOffset,
+              static_cast<std::int64_t>(lo[2]) - kOffset};
+    box.dim = {static_cast<std::int64_t>(nx), static_cast<std::int64_t>(ny), static_cast<std::int64_t>(nz)};
     return true;
 }
 

@@ -86,9 +86,18 @@ private:
     static std::uint64_t key(std::int64_t ix, std::int64_t iy, std::int64_t iz);
     /// The cell (ix, iy, iz) of key k, as key() packed it.
     static std::array<std::int64_t, 3> coords(std::uint64_t k);
-    /// order_ by a counting sort over the box of the points' cells, where that box is small; false
-    /// (order_ untouched) where it is not.
-    bool count_sort();
+    /// The counting sort's box of cells: its lowest cell, its extent, and the number of points up to and
+    /// including each of its cells in key order (empty where the sort was by comparison).
+    struct BoxCounts {
+        std::array<std::int64_t, 3> lo{}, dim{};
+        std::vector<std::uint32_t> end;
+        /// The number of points whose cell key is below that of cell (x, y, z): what a lower_bound of
+        /// key(x, y, z) over the sorted keys finds, for any cell, inside the box or not.
+        std::uint32_t first_at(std::int64_t x, std::int64_t y, std::int64_t z) const;
+    };
+    /// order_ by a counting sort over the box of the points' cells, where that box is small, with the box's
+    /// counts in box; false (order_ and box untouched) where it is not.
+    bool count_sort(BoxCounts& box);
 
     double cell_ = 1.0;
     double inv_cell_ = 1.0;                   // 1 / cell_, as the keys were computed with it

@@ -149,9 +149,11 @@ TEST(NeighborList, SameListsInTheSameOrderAtEveryInstructionSetLevel) {
     }
 }
 
-// The grid orders a compact cloud by a counting sort over the box of its cells and a spread one by a
-// comparison sort. Both give the (cell key, index) order: one far particle, added last, switches the
-// build to the comparison sort and must leave every other list, order included, as it was.
+// The grid orders a compact cloud by a counting sort over the box of its cells, and reads each cell's
+// neighbouring columns from the box's counts; a spread one by a comparison sort, and binary searches for
+// the columns. Both give the (cell key, index) order and the same columns: one far particle, added last,
+// switches the build to the comparison sort and must leave every other list, order included, as it was
+// (the 3000 points' box of 10^3 cells has columns that leave it on every side).
 TEST(NeighborList, CountingAndComparisonSortsGiveTheSameLists) {
     std::mt19937_64 rng(23);
     std::uniform_real_distribution<double> u(-1.0, 1.0);
