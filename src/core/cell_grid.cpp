@@ -34,6 +34,21 @@ std::array<std::int64_t, 3> CellGrid::coords(std::uint64_t k) {
             static_cast<std::int64_t>(k >> 42) - kOffset};
 }
 
+inline std::uint32_t CellGrid::BoxCounts::first_at(std::int64_t x, std::int64_t y, std::int64_t z) const {
+    const std::int64_t X = x - lo[0], Y = y - lo[1], Z = z - lo[2];
+    const std::int64_t nx = dim[0], ny = dim[1], nz = dim[2];
+    if (Z < 0) return 0;
+    if (Z >= nz) return end.back();
+    std::int64_t b;  // the first box cell at or after (x, y, z) in key order
+    if (Y < 0)
+        b = Z * ny * nx;
+    else if (Y >= ny)
+        b = (Z + 1) * ny * nx;
+    else
+        b = (Z * ny + Y) * nx + std::clamp<std::int64_t>(X, 0, nx);
+    return b == 0 ? 0 : end[static_cast<std::size_t>(b - 1)];
+}
+
 void CellGrid::build(std::span<const double> x, std::span<const double> y, std::span<const double> z,
                      double cell) {
     cell_ = cell;
@@ -86,51 +101,27 @@ void CellGrid::build(std::span<const double> x, std::span<const double> y, std::
 
     const std::size_t nc = cell_start_.size() - 1;
     columns_.resize(9 * nc);
-    if (!box.end.empty()) {
-        // The columns from the counting sort's box: the slots before a cell are its prefix count, the
-        // same slots the searches below find (the box holds every point, in key order).
-#pragma omp parallel for schedule(static)
-        for (std::size_t c = 0; c < nc; ++c) {
-            const auto [ix, iy, iz] = coords(sorted_keys_[cell_start_[c]]);
-            int k = 0;
-            for (int dz = -1; dz <= 1; ++dz)
-                for (int dy = -1; dy <= 1; ++dy, ++k)
-                    columns_[9 * c + k] = {
-                        box.first_at(ix - 1, iy + dy, iz + dz), box.first_at(ix, iy + dy, iz + dz),
-                        box.first_at(ix + 1, iy + dy, iz + dz), box.first_at(ix + 2, iy + dy, iz + dz)};
-        }
-        return;
-    }
+    // The slots of the x-cells ix - 1, ix, ix + 1 of row (y, z): from the counting sort's box counts (the
+    // slots before a cell are its prefix count), or by binary searches over the sorted keys; the same slots.
+    const auto first = sorted_keys_.begin(), last = sorted_keys_.end();
+    const auto slot = [&](auto it) { return static_cast<std::uint32_t>(it - first); };
+    const auto column = [&](std::int64_t ix, std::int64_t y, std::int64_t z) -> Column {
+        if (!box.end.empty())
+            return {box.first_at(ix - 1, y, z), box.first_at(ix, y, z), box.first_at(ix + 1, y, z),
+                    box.first_at(ix + 2, y, z)};
+        const auto lo = std::lower_bound(first, last, key(ix - 1, y, z));
+        const auto hi = std::upper_bound(lo, last, key(ix + 1, y, z));
+        const auto mid_lo = std::lower_bound(lo, hi, key(ix, y, z));
+        const auto mid_hi = std::lower_bound(mid_lo, hi, key(ix + 1, y, z));
+        return {slot(lo), slot(mid_lo), slot(mid_hi), slot(hi)};
+    };
 #pragma omp parallel for schedule(static)
     for (std::size_t c = 0; c < nc; ++c) {
         const auto [ix, iy, iz] = coords(sorted_keys_[cell_start_[c]]);
-        const auto first = sorted_keys_.begin();
-        const auto slot = [&](auto it) { return static_cast<std::uint32_t>(it - first); };
         int k = 0;
         for (int dz = -1; dz <= 1; ++dz)
-            for (int dy = -1; dy <= 1; ++dy, ++k) {
-                const auto lo = std::lower_bound(first, sorted_keys_.end(), key(ix - 1, iy + dy, iz + dz));
-                const auto hi = std::upper_bound(lo, sorted_keys_.end(), key(ix + 1, iy + dy, iz + dz));
-                const auto mid_lo = std::lower_bound(lo, hi, key(ix, iy + dy, iz + dz));
-                const auto mid_hi = std::lower_bound(mid_lo, hi, key(ix + 1, iy + dy, iz + dz));
-                columns_[9 * c + k] = {slot(lo), slot(mid_lo), slot(mid_hi), slot(hi)};
-            }
+            for (int dy = -1; dy <= 1; ++dy, ++k) columns_[9 * c + k] = column(ix, iy + dy, iz + dz);
     }
-}
-
-std::uint32_t CellGrid::BoxCounts::first_at(std::int64_t x, std::int64_t y, std::int64_t z) const {
-    const std::int64_t X = x - lo[0], Y = y - lo[1], Z = z - lo[2];
-    const std::int64_t nx = dim[0], ny = dim[1], nz = dim[2];
-    if (Z < 0) return 0;
-    if (Z >= nz) return end.back();
-    std::int64_t b;  // the first box cell at or after (x, y, z) in key order
-    if (Y < 0)
-        b = Z * ny * nx;
-    else if (Y >= ny)
-        b = (Z + 1) * ny * nx;
-    else
-        b = (Z * ny + Y) * nx + std::clamp<std::int64_t>(X, 0, nx);
-    return b == 0 ? 0 : end[static_cast<std::size_t>(b - 1)];
 }
 
 std::uint32_t CellGrid::reach_ranges(std::uint32_t i, double r2max, Range near[9]) const {

@@ -45,17 +45,24 @@ struct Own {
 struct SupportTest {
     __m256d dx, dy, dz, r2, hs;
 };
+/// dx, dy, dz and r2 of four neighbours from their position columns c[0..2] (hs left 0): the one definition
+/// both sweeps use, so the second forms the first's values to the bit.
+[[gnu::target("arch=x86-64-v3"), gnu::always_inline]] inline SupportTest differences(const __m256d c[3],
+                                                                                     const Own& me) {
+    SupportTest t;
+    t.dx = _mm256_sub_pd(me.x, c[0]), t.dy = _mm256_sub_pd(me.y, c[1]), t.dz = _mm256_sub_pd(me.z, c[2]);
+    t.r2 = _mm256_add_pd(_mm256_add_pd(_mm256_mul_pd(t.dx, t.dx), _mm256_mul_pd(t.dy, t.dy)),
+                         _mm256_mul_pd(t.dz, t.dz));
+    t.hs = _mm256_setzero_pd();
+    return t;
+}
 template <bool PairSupport>
 [[gnu::target("arch=x86-64-v3"), gnu::always_inline]] inline SupportTest support_test(
     const double* const rec[4], const Own& me) {
     __m256d r[4], c[4];
     for (int q = 0; q < 4; ++q) r[q] = _mm256_load_pd(rec[q]);
     transpose4(r, c);  // x y z (vx unused: its permute is dropped)
-    SupportTest t;
-    t.dx = _mm256_sub_pd(me.x, c[0]), t.dy = _mm256_sub_pd(me.y, c[1]), t.dz = _mm256_sub_pd(me.z, c[2]);
-    t.r2 = _mm256_add_pd(_mm256_add_pd(_mm256_mul_pd(t.dx, t.dx), _mm256_mul_pd(t.dy, t.dy)),
-                         _mm256_mul_pd(t.dz, t.dz));
-    t.hs = _mm256_setzero_pd();
+    SupportTest t = differences(c, me);
     if constexpr (PairSupport) {  // aux, each record's last double: the upper halves of the second quarters
         for (int q = 0; q < 4; ++q) r[q] = _mm256_load_pd(rec[q] + 4);
         const __m256d a01 = _mm256_unpackhi_pd(r[0], r[1]), a23 = _mm256_unpackhi_pd(r[2], r[3]);
@@ -109,12 +116,9 @@ template <bool Contact, bool PairSupport>
         __m256d a[4], b[4];
         quarter(rec, 0, a);  // x y z vx
         quarter(rec, 1, b);  // vy vz vol aux
-        const __m256d dx = _mm256_sub_pd(own.x, a[0]), dy = _mm256_sub_pd(own.y, a[1]),
-                      dz = _mm256_sub_pd(own.z, a[2]);
-        const __m256d r2 =
-            _mm256_add_pd(_mm256_add_pd(_mm256_mul_pd(dx, dx), _mm256_mul_pd(dy, dy)), _mm256_mul_pd(dz, dz));
-        _mm256_storeu_pd(X + k, dx), _mm256_storeu_pd(Y + k, dy), _mm256_storeu_pd(Z + k, dz);
-        _mm256_storeu_pd(R2 + k, r2), _mm256_storeu_pd(U + k, _mm256_sub_pd(a[3], mvx));
+        const SupportTest t = differences(a, own);
+        _mm256_storeu_pd(X + k, t.dx), _mm256_storeu_pd(Y + k, t.dy), _mm256_storeu_pd(Z + k, t.dz);
+        _mm256_storeu_pd(R2 + k, t.r2), _mm256_storeu_pd(U + k, _mm256_sub_pd(a[3], mvx));
         _mm256_storeu_pd(V + k, _mm256_sub_pd(b[0], mvy)), _mm256_storeu_pd(W + k, _mm256_sub_pd(b[1], mvz));
         _mm256_storeu_pd(VOL + k, b[2]);
         if constexpr (PairSupport) _mm256_storeu_pd(HH + k, _mm256_mul_pd(half, _mm256_add_pd(own.h, b[3])));
