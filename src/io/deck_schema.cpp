@@ -144,10 +144,12 @@ const std::vector<KeySpec> kSchema = {
     {"sph", "h_factor", K::Quantity, Dim::None, "1.2", 0.8, 3.0, false, false, "", "smoothing length h / a"},
     {"sph", "cfl", K::Quantity, Dim::None, "0.3", 0, 1, true, false, "", "Courant number", TO(prop.cfl)},
     {"sph", "integrator", K::Choice, Dim::None, "\"predictor-corrector\"", -inf, inf, false, false,
-     "predictor-corrector|leapfrog",
-     "time integration: the predictor-corrector (one evaluation a step), or central differences for the "
+     "predictor-corrector|leapfrog|central",
+     "time integration: the predictor-corrector (one evaluation a step), central differences for the "
      "motion in kick-drift-kick form (LS-DYNA's explicit scheme) with the same trapezoidal update of rho, e, "
-     "h and S (two evaluations a step)",
+     "h and S (two evaluations a step), or central differences in LS-DYNA's order: the stress advanced by "
+     "the mid-step velocity gradient between the two passes, the forces of the new stress (one evaluation "
+     "and a lighter pass on the last step's pairs a step)",
      TO(prop.integrator)},
     {"sph", "skin", K::Quantity, Dim::None, "0.1", 0, 1, false, false, "",
      "neighbour-list skin as a fraction of the support 2h (lists rebuilt when particles may cross it)",

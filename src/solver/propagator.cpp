@@ -205,24 +205,33 @@ void Propagator::predict(double dt, bool half_kick) {
     }
 }
 
-void Propagator::correct(double dt) {
+void Propagator::correct(double dt, bool one_rate) {
     const std::size_t n = P_.n_real;
     const Material& mat = cfg_.material;
     const double G = mat.shear_modulus();
     const double hdt = 0.5 * dt;
+    // From the start value x0 with the start rate r0 and the evaluated rate r: trapezoidal, or by r alone
+    // (then the start rates are not read, and need not have been saved).
+    auto step = [&](double x0, double r0, double r) { return one_rate ? x0 + dt * r : x0 + hdt * (r0 + r); };
+    const Field& drho0 = one_rate ? P_.drho : drho0_;
+    const Field& de0 = one_rate ? P_.de : de0_;
+    const Field& dh0 = one_rate ? P_.dh : dh0_;
+    const SymField& dS0 = one_rate ? P_.dS : dS0_;
     // One contiguous block per thread, as in predict().
 #pragma omp parallel for schedule(static)
     for (std::size_t i = 0; i < n; ++i) {
-        P_.v.x[i] = v0_.x[i] + hdt * (a0_.x[i] + P_.acc.x[i]);
-        P_.v.y[i] = v0_.y[i] + hdt * (a0_.y[i] + P_.acc.y[i]);
-        P_.v.z[i] = v0_.z[i] + hdt * (a0_.z[i] + P_.acc.z[i]);
-        P_.rho[i] = rho0_[i] + hdt * (drho0_[i] + P_.drho[i]);
-        P_.e[i] = e0_[i] + hdt * (de0_[i] + P_.de[i]);
-        if (!h0_.empty()) P_.h[i] = h0_[i] + hdt * (dh0_[i] + P_.dh[i]), bound_h(i);
+        if (!one_rate) {
+            P_.v.x[i] = v0_.x[i] + hdt * (a0_.x[i] + P_.acc.x[i]);
+            P_.v.y[i] = v0_.y[i] + hdt * (a0_.y[i] + P_.acc.y[i]);
+            P_.v.z[i] = v0_.z[i] + hdt * (a0_.z[i] + P_.acc.z[i]);
+        }
+        P_.rho[i] = step(rho0_[i], drho0[i], P_.drho[i]);
+        P_.e[i] = step(e0_[i], de0[i], P_.de[i]);
+        if (!h0_.empty()) P_.h[i] = step(h0_[i], dh0[i], P_.dh[i]), bound_h(i);
         if (P_.failed[i]) P_.rho[i] = std::max(P_.rho[i], mat.stress_free_density(P_.e[i]));
         if (G > 0.0 && !P_.failed[i]) {
             Sym6 trial;
-            for (int c = 0; c < 6; ++c) trial[c] = S0_.c[c][i] + hdt * (dS0_.c[c][i] + P_.dS.c[c][i]);
+            for (int c = 0; c < 6; ++c) trial[c] = step(S0_.c[c][i], dS0.c[c][i], P_.dS.c[c][i]);
             const ReturnResult rr =
                 radial_return(return_model(i), trial, epsp0_[i], power(i), G, dt, mat.temperature(P_.e[i]),
                               P_.eps_rate[i] * dt);  // the last step's rate: a close Newton start
@@ -250,6 +259,7 @@ void Propagator::fracture() {
 
 void Propagator::step() {
     if (cfg_.integrator == Integrator::Leapfrog) return step_leapfrog();
+    if (cfg_.integrator == Integrator::Central) return step_central();
     const double dt = dt_;
     {
         auto s = timers_.scope(Phase::Integrate);

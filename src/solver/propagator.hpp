@@ -34,6 +34,7 @@ namespace fragsph {
 enum class Integrator {
     PredictorCorrector,  ///< one evaluation a step: predict, evaluate, trapezoidal correction
     Leapfrog,            ///< central differences for the motion (LS-DYNA's), two evaluations a step
+    Central,             ///< LS-DYNA's order: kick, drift, L, state update, forces; one evaluation a step
 };
 
 struct PropagatorConfig {
@@ -112,8 +113,11 @@ private:
     void save_step_start_state();  ///< v, rho, e, eps_p, S, h (and the hardening power cache)
     void save_step_start_rates();  ///< a, drho, de, dS, dh: the corrector's first rates
     void predict(double dt, bool half_kick = false);
-    void correct(double dt);
+    /// v, rho, e, h, S trapezoidal over dt from the step-start rates and the evaluated ones; with one_rate,
+    /// rho, e, h, S from the step start by dt times the evaluated rates alone, and v untouched.
+    void correct(double dt, bool one_rate = false);
     void step_leapfrog();
+    void step_central();
     void fracture();
     void finish_step(double dt);  ///< clock, pressure refresh and health check, plane crossings, contact
     double stable_dt() const;
@@ -137,6 +141,7 @@ private:
     Field rho0_, e0_, drho0_, de0_, epsp0_;
     Field h0_, dh0_;  // variable h only
     SymField S0_, dS0_;
+    MatField L_start_;  // sph.integrator = "central": L on the step-start geometry (the last pass 2's pairs)
     // Johnson-Cook eps_p^n at the step-start eps_p, kept while eps_p does not change (it changes only
     // where the particle flows): most returns are elastic checks, and this is their pow.
     Field pw_, pw_eps_;

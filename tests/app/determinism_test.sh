@@ -33,12 +33,21 @@ lf=("${lsd[@]}" --set sph.integrator=leapfrog --set sph.cfl=0.9)
 cmp "$d/f1/fragments.csv" "$d/f2/fragments.csv"
 cmp "$d/f1/census.csv" "$d/f2/census.csv"
 echo "sph.integrator = leapfrog: fragments.csv identical ($(wc -l < "$d/f1/fragments.csv") lines)"
+# The central-difference step (one evaluation a step) at the same Courant number, in the same spray.
+ce=("${lsd[@]}" --set sph.integrator=central --set sph.cfl=0.9)
+"$bin" run "${ce[@]}" --threads 1 --out "$d/c1" -q > /dev/null
+"$bin" run "${ce[@]}" --threads 2 --out "$d/c2" -q > /dev/null
+cmp "$d/c1/fragments.csv" "$d/c2/fragments.csv"
+cmp "$d/c1/census.csv" "$d/c2/census.csv"
+echo "sph.integrator = central: fragments.csv identical ($(wc -l < "$d/c1/fragments.csv") lines)"
 # summary.json counts the evaluations: two a step with the leapfrog, one with the predictor-corrector.
 num() { grep -o "\"$1\": [0-9]*" "$2" | grep -o '[0-9]*$'; }
 [ "$(num evaluations "$d/f1/summary.json")" -eq $((2 * $(num steps "$d/f1/summary.json"))) ] \
   || { echo "leapfrog: evaluations is not twice the steps"; exit 1; }
 [ "$(num evaluations "$d/l1/summary.json")" -eq "$(num steps "$d/l1/summary.json")" ] \
   || { echo "predictor-corrector: evaluations is not the steps"; exit 1; }
+[ "$(num evaluations "$d/c1/summary.json")" -eq "$(num steps "$d/c1/summary.json")" ] \
+  || { echo "central: evaluations is not the steps"; exit 1; }
 echo "summary.json: $(num evaluations "$d/f1/summary.json") evaluations for $(num steps "$d/f1/summary.json") leapfrog steps"
 # Single-precision pair factors (sph.pair_precision) in both schemes' spray: the same pairs at any thread
 # count, so the same bits.

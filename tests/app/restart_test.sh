@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # A run to time T in one go, and the same run killed after a checkpoint (SIGKILL) or stopped (SIGTERM) and
-# resumed with --resume, give byte-identical fragments.csv, census.csv and final state, in both schemes and with the leapfrog.
+# resumed with --resume, give byte-identical fragments.csv, census.csv and final state, in both schemes, and
+# with the leapfrog and the central-difference step.
 #   restart_test.sh FRAGSPH
 set -euo pipefail
 bin=$1
@@ -30,6 +31,8 @@ check() {  # check NAME SIGNAL EXPECTED_EXIT -- run options...
 check corrected KILL 137 -- --set impact.velocity="1.0 km/s"
 check ls-dyna KILL 137 -- --set impact.velocity="1.0 km/s" --set sph.scheme=ls-dyna --set output.vtu_every="2 us"
 check leapfrog KILL 137 -- --set impact.velocity="1.0 km/s" --set sph.scheme=ls-dyna --set sph.integrator=leapfrog \
+  --set sph.cfl=0.9
+check central KILL 137 -- --set impact.velocity="1.0 km/s" --set sph.scheme=ls-dyna --set sph.integrator=central \
   --set sph.cfl=0.9
 [ -f "$d/ls-dyna/particles_0003.vtu" ] && grep -q 'file="particles_0003.vtu"' "$d/ls-dyna/particles.pvd" \
   || fail "the resumed run did not continue the VTU series"

@@ -5,7 +5,8 @@
  *  momentum: positions advance by the half-step velocity, exact for central forces with corrected
  *  gradients. Energy over a 1.5 km/s impact: exact semi-discretely, the time-integration error under 1 %.
  *  Order in time: a free elastic sphere's positions at a fixed time against a run at an eighth of the
- *  Courant number; both integrators second order (the error quarters as the step halves).
+ *  Courant number; all three integrators second order (the error quarters as the step halves). The central
+ *  step (sph.integrator = "central", solver/central.cpp) is held to the same, with its own momentum test.
  *  The Hugoniot of ls-dyna with the leapfrog at Courant number 0.9 is in planar_impact_test.cpp, its
  *  thread-count determinism in tests/app/determinism_test.sh. */
 #include <gtest/gtest.h>
@@ -35,33 +36,52 @@ TEST(Leapfrog, SpinningSphereKeepsLinearAndAngularMomentum) {
     std::printf("[leapfrog spin] |dp|/p = %.2e, |dL|/L = %.2e after %ld steps\n", d.dp, d.dL, d.steps);
 }
 
+// The central step kicks with pairwise antisymmetric forces and moves the positions by v^{n+1/2}. Linear
+// momentum holds to round-off. Angular momentum holds to round-off only where the forces have zero net
+// torque at every step: with corrected gradients, where pass 2 weighs its pairs with the volumes pass 1
+// formed C with, which the central step does not (pass 1 runs before the density is advanced), so the
+// bound is looser; the ls-dyna scheme's plain gradients keep it with no integrator (|dL|/L 7.9e-2 over
+// these 300 steps with the leapfrog as well).
+TEST(Leapfrog, CentralStepKeepsLinearAndAngularMomentum) {
+    const RunConfig cfg =
+        test::config_from("", {"boundary.planes=[]", "body.diameter=2.4 mm", "sph.integrator=central"});
+    const test::MomentumDrift d = test::spinning_sphere_drift(cfg, 300);
+    EXPECT_LT(d.dp, 1e-12);
+    EXPECT_LT(d.dL, 1e-8);
+    std::printf("[central spin] |dp|/p = %.2e, |dL|/L = %.2e after %ld steps\n", d.dp, d.dL, d.steps);
+}
+
 // Each scheme at the predictor-corrector's Courant number, and ls-dyna at LS-DYNA's (TSSFAC 0.9). The
 // corrected scheme at 0.9 gains 4.9 % (docs/parity.md): the leapfrog's 0.9 is for the ls-dyna scheme.
-class LeapfrogEnergy : public ::testing::TestWithParam<std::tuple<std::string, std::string>> {};
+class LeapfrogEnergy : public ::testing::TestWithParam<std::tuple<std::string, std::string, std::string>> {};
 
 TEST_P(LeapfrogEnergy, WithinOnePercentOverAnImpact) {
-    const auto& [scheme, cfl] = GetParam();
+    const auto& [scheme, cfl, integrator] = GetParam();
     const RunConfig cfg =
         test::config_from("", {"impact.velocity=1.5 km/s", "run.t_end=8 us", "output.progress=false",
-                               "sph.scheme=" + scheme, "sph.integrator=leapfrog", "sph.cfl=" + cfl});
+                               "sph.scheme=" + scheme, "sph.integrator=" + integrator, "sph.cfl=" + cfl});
     RunObserver quiet;
     const RunResult r = run_impact(cfg, quiet);
     EXPECT_NEAR(r.energy_final / r.energy_initial, 1.0, 0.01);
     EXPECT_GT(r.failed_fraction, 0.0);
-    std::printf("[leapfrog energy, %s, cfl %s] V = 1.5 km/s: E_final/E_initial - 1 = %+.3e, failed %.3f\n",
-                scheme.c_str(), cfl.c_str(), r.energy_final / r.energy_initial - 1, r.failed_fraction);
+    std::printf("[%s energy, %s, cfl %s] V = 1.5 km/s: E_final/E_initial - 1 = %+.3e, failed %.3f\n",
+                integrator.c_str(), scheme.c_str(), cfl.c_str(), r.energy_final / r.energy_initial - 1,
+                r.failed_fraction);
 }
 
-INSTANTIATE_TEST_SUITE_P(Leapfrog, LeapfrogEnergy,
-                         ::testing::Values(std::tuple<std::string, std::string>{"corrected", "0.3"},
-                                           std::tuple<std::string, std::string>{"ls-dyna", "0.3"},
-                                           std::tuple<std::string, std::string>{"ls-dyna", "0.9"}),
-                         [](const auto& info) {
-                             std::string s = std::get<0>(info.param) + "_cfl" + std::get<1>(info.param);
-                             std::erase(s, '-');
-                             std::erase(s, '.');
-                             return s;
-                         });
+INSTANTIATE_TEST_SUITE_P(
+    Leapfrog, LeapfrogEnergy,
+    ::testing::Values(std::tuple<std::string, std::string, std::string>{"corrected", "0.3", "leapfrog"},
+                      std::tuple<std::string, std::string, std::string>{"ls-dyna", "0.3", "leapfrog"},
+                      std::tuple<std::string, std::string, std::string>{"ls-dyna", "0.9", "leapfrog"},
+                      std::tuple<std::string, std::string, std::string>{"ls-dyna", "0.9", "central"}),
+    [](const auto& info) {
+        std::string s = std::get<0>(info.param) + "_cfl" + std::get<1>(info.param);
+        if (std::get<2>(info.param) != "leapfrog") s += "_" + std::get<2>(info.param);
+        std::erase(s, '-');
+        std::erase(s, '.');
+        return s;
+    });
 
 namespace {
 // Positions at time t of a free elastic sphere in a small uniform expansion (strain 2e-3 a microsecond, so
@@ -90,13 +110,13 @@ double max_distance(const std::vector<Vec3>& a, const std::vector<Vec3>& b) {
 }
 }  // namespace
 
-// Both integrators are second order in time, in both schemes: halving the Courant number divides the
+// Every integrator is second order in time, in both schemes: halving the Courant number divides the
 // position error at a fixed time by ~4 (the reference: Courant 0.0375). Measured orders are printed; 1.6 is
 // the bound.
-TEST(Leapfrog, BothIntegratorsAreSecondOrderInTime) {
+TEST(Leapfrog, IntegratorsAreSecondOrderInTime) {
     const double t = 1.0e-6;
     for (const std::string scheme : {"corrected", "ls-dyna"})
-        for (const std::string integ : {"predictor-corrector", "leapfrog"}) {
+        for (const std::string integ : {"predictor-corrector", "leapfrog", "central"}) {
             const auto ref = breathing_positions(scheme, integ, 0.0375, t);
             const double e1 = max_distance(breathing_positions(scheme, integ, 0.3, t), ref);
             const double e2 = max_distance(breathing_positions(scheme, integ, 0.15, t), ref);
