@@ -1,6 +1,6 @@
 add_library(fragsph_lib STATIC
   core/cell_grid.cpp core/cell_grid_avx2.cpp core/cell_grid_avx512.cpp core/neighbor_list.cpp core/body.cpp core/isa.cpp
-  physics/strength.cpp physics/symmetry_planes.cpp physics/sph_passes.cpp physics/gradient_pairs.cpp physics/force_pairs.cpp
+  physics/strength.cpp physics/symmetry_planes.cpp physics/sph_passes.cpp physics/last_pairs_gradient.cpp physics/gradient_pairs.cpp physics/force_pairs.cpp
   physics/constitutive.cpp
   solver/checkpoint.cpp solver/health.cpp solver/list_guard.cpp solver/propagator.cpp solver/leapfrog.cpp solver/central.cpp solver/initial_state.cpp solver/run_loop.cpp
   analysis/fragments.cpp analysis/ensemble_stats.cpp analysis/scaling_fit.cpp

@@ -52,4 +52,11 @@ void force_pass(Particles& P, const SphParams& sp, PassWorkspace& ws, Field& mu_
 void force_pass(Particles& P, const SphParams& sp, PassWorkspace& ws, Field& mu_max, double penalty_step,
                 Isa isa);
 
+/// The velocity gradient L of every real on the pairs of the last pass 1 and the records of the last pass 2
+/// (their positions and volumes, the geometry of its forces), with the velocities of P (reals and ghosts),
+/// written into the records first: L_i = sum_j V_j (v_j - v_i) (x) grad_i W_ij C_i^T as pass 1 forms it,
+/// the same operations in the same order, so with the velocities pass 1 had it is pass 1's L to the bit.
+/// No support test and no kernel: the stored factors. The lists and pairs must be those of the last passes.
+void gradient_on_last_pairs(const Particles& P, const SphParams& sp, PassWorkspace& ws, MatField& L);
+
 }  // namespace fragsph

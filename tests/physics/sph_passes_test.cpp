@@ -87,6 +87,43 @@ TEST(ForcePass, UniformStressGivesNoInteriorForce) {
     EXPECT_LT(total.norm(), 1e-9 * 1e9 * 1e-6);
 }
 
+// The central step's velocity gradient on the last pairs (gradient_on_last_pairs) reads the stored factors
+// and pass 2's records: with the velocities pass 1 had, it is pass 1's L to the bit (the same products in
+// the same lanes); with a new linear field, the corrected one is that field's gradient (exact for linear
+// fields), so the records' velocities were replaced by the new ones, ghosts' included were there any.
+TEST(GradientOnLastPairs, IsPassOnesGradientToTheBitAndFollowsTheVelocities) {
+    for (const bool corrected : {true, false}) {
+        Mat3 grad;
+        grad << 1.0, 2.0, -0.5, 0.3, -1.0, 0.7, 0.0, 0.4, 2.0;
+        PassSetup s = sphere_with_field(grad);
+        for (std::size_t i = 0; i < s.P.n_real; ++i)  // a nonlinear part, so that L varies
+            s.P.v.x[i] += 1e3 * s.P.r.y[i] * s.P.r.z[i];
+        s.sp.corrected = corrected;
+        gradient_pass(s.P, s.nl, s.sp, s.ws);
+        for (std::size_t i = 0; i < s.P.n_real; ++i) {
+            put_stress(s.ws.records, i, Mat3::Identity() * -1e8);
+            s.P.cs[i] = 5000.0;
+        }
+        Field mu;
+        force_pass(s.P, s.sp, s.ws, mu);
+        MatField L;
+        L.resize(s.P.n_real);
+        gradient_on_last_pairs(s.P, s.sp, s.ws, L);
+        std::size_t differ = 0;
+        for (std::size_t i = 0; i < s.P.n_real; ++i)
+            for (int c = 0; c < 9; ++c) differ += L.c[c][i] != s.P.L.c[c][i] ? 1 : 0;
+        EXPECT_EQ(differ, 0u) << (corrected ? "corrected" : "plain");
+        if (!corrected) continue;
+        Mat3 other;
+        other << -0.4, 0.1, 0.9, 1.5, 0.2, -0.3, 0.8, -1.1, 0.6;
+        for (std::size_t i = 0; i < s.P.n_real; ++i) s.P.v.set(i, other * s.P.r.get(i));
+        gradient_on_last_pairs(s.P, s.sp, s.ws, L);
+        double worst = 0.0;
+        for (std::size_t i = 0; i < s.P.n_real; ++i) worst = std::max(worst, (L.get(i) - other).norm());
+        EXPECT_LT(worst, 1e-10 * other.norm());
+    }
+}
+
 // Monaghan (2000): R acts on the tensile principal stresses only, R' = -epsilon sigma' / rho^2, rotated back.
 TEST(ArtificialStress, TensionOnlyInThePrincipalFrame) {
     const double rho = 2.0, eps = 0.3;
