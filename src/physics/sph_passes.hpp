@@ -57,6 +57,8 @@ void force_pass(Particles& P, const SphParams& sp, PassWorkspace& ws, Field& mu_
 /// written into the records first: L_i = sum_j V_j (v_j - v_i) (x) grad_i W_ij C_i^T as pass 1 forms it,
 /// the same operations in the same order, so with the velocities pass 1 had it is pass 1's L to the bit.
 /// No support test and no kernel: the stored factors. The lists and pairs must be those of the last passes.
+/// The overload with isa runs a given level (every level gives the same bits).
 void gradient_on_last_pairs(const Particles& P, const SphParams& sp, PassWorkspace& ws, MatField& L);
+void gradient_on_last_pairs(const Particles& P, const SphParams& sp, PassWorkspace& ws, MatField& L, Isa isa);
 
 }  // namespace fragsph

@@ -91,6 +91,7 @@ TEST(ForcePass, UniformStressGivesNoInteriorForce) {
 // and pass 2's records: with the velocities pass 1 had, it is pass 1's L to the bit (the same products in
 // the same lanes); with a new linear field, the corrected one is that field's gradient (exact for linear
 // fields), so the records' velocities were replaced by the new ones, ghosts' included were there any.
+// Every instruction-set level this CPU has gives the same bits.
 TEST(GradientOnLastPairs, IsPassOnesGradientToTheBitAndFollowsTheVelocities) {
     for (const bool corrected : {true, false}) {
         Mat3 grad;
@@ -108,11 +109,13 @@ TEST(GradientOnLastPairs, IsPassOnesGradientToTheBitAndFollowsTheVelocities) {
         force_pass(s.P, s.sp, s.ws, mu);
         MatField L;
         L.resize(s.P.n_real);
-        gradient_on_last_pairs(s.P, s.sp, s.ws, L);
-        std::size_t differ = 0;
-        for (std::size_t i = 0; i < s.P.n_real; ++i)
-            for (int c = 0; c < 9; ++c) differ += L.c[c][i] != s.P.L.c[c][i] ? 1 : 0;
-        EXPECT_EQ(differ, 0u) << (corrected ? "corrected" : "plain");
+        for (Isa isa : supported_isas()) {  // pass 1 ran at the best level; every level gives its bits
+            gradient_on_last_pairs(s.P, s.sp, s.ws, L, isa);
+            std::size_t differ = 0;
+            for (std::size_t i = 0; i < s.P.n_real; ++i)
+                for (int c = 0; c < 9; ++c) differ += L.c[c][i] != s.P.L.c[c][i] ? 1 : 0;
+            EXPECT_EQ(differ, 0u) << (corrected ? "corrected" : "plain") << ", " << isa_name(isa);
+        }
         if (!corrected) continue;
         Mat3 other;
         other << -0.4, 0.1, 0.9, 1.5, 0.2, -0.3, 0.8, -1.1, 0.6;
