@@ -14,6 +14,7 @@
 
 #include "physics/gather_avx2.hpp"
 #include "physics/gather_avx512.hpp"
+#include "physics/pair_indices.hpp"
 #include "physics/pair_lanes.hpp"
 
 #include <algorithm>
@@ -49,18 +50,7 @@ template <int Level, bool VarH, bool Single>
     // The pairs' neighbour indices from the keep bits over i's list (a group of 16 of slack).
     if (pair_j.size() < m + 16) pair_j.resize(m + 16);
     std::uint32_t* pj = pair_j.data();
-    {
-        std::uint32_t s = 0, k = 0;
-#if FRAGSPH_ISA_LEVELS
-        if constexpr (Level == 4)
-            k = avx512::pair_indices(span.keep, span.list, span.listed, pj), s = span.listed;
-        if constexpr (Level == 3) k = avx2::pair_indices(span.keep, span.list, span.listed, pj, s);
-#endif
-        for (; s < span.listed; ++s) {  // the list, or what the wide loop left of it
-            pj[k] = span.list[s];
-            k += span.kept(s) ? 1u : 0u;
-        }
-    }
+    unpack_pair_indices<Level>(span, pj);
     const std::size_t cap = m + lanes::kLanes;
     if (scratch.size() < kFields * cap) scratch.resize(kFields * cap);
     double* col[kFields];

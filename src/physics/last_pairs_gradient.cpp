@@ -7,7 +7,7 @@
  *  lane pass 1 summed it in, so every level gives pass 1's bits. */
 #include "core/thread_block.hpp"
 #include "physics/gather_avx2.hpp"
-#include "physics/gather_avx512.hpp"
+#include "physics/pair_indices.hpp"
 #include "physics/pair_lanes.hpp"
 #include "physics/sph_passes.hpp"
 
@@ -59,18 +59,7 @@ template <int Level, bool Single>
     if (scr.j.size() < m + 16) scr.j.resize(m + 16);
     if (scr.col.size() < 7 * std::size_t{m_pad}) scr.col.resize(7 * std::size_t{m_pad});
     std::uint32_t* pj = scr.j.data();
-    {
-        std::uint32_t s = 0, k = 0;
-#if FRAGSPH_ISA_LEVELS
-        if constexpr (Level == 4)
-            k = avx512::pair_indices(span.keep, span.list, span.listed, pj), s = span.listed;
-        if constexpr (Level == 3) k = avx2::pair_indices(span.keep, span.list, span.listed, pj, s);
-#endif
-        for (; s < span.listed; ++s) {  // the list, or what the wide loop left of it
-            pj[k] = span.list[s];
-            k += span.kept(s) ? 1u : 0u;
-        }
-    }
+    unpack_pair_indices<Level>(span, pj);
     double *X = scr.col.data(), *Y = X + m_pad, *Z = Y + m_pad, *U = Z + m_pad, *V = U + m_pad,
            *W = V + m_pad, *FV = W + m_pad;
     const ForceNode& me = nodes[i];

@@ -58,16 +58,7 @@ void Propagator::step_central() {
             P_.r.z[i] += dt * P_.v.z[i];
         }
     }
-    if (lists_stale()) {
-        rebuild_lists();
-    } else {
-        auto s = timers_.scope(Phase::Ghosts);
-        update_ghosts(P_);
-    }
-    {
-        auto s = timers_.scope(Phase::GradientPass);
-        gradient_pass(P_, nl_, cfg_.sph, ws_);  // L_b = L(x^{n+1}, v^{n+1/2})
-    }
+    lists_and_gradient();  // L_b = L(x^{n+1}, v^{n+1/2})
     {
         auto s = timers_.scope(Phase::Constitutive);
 #pragma omp parallel for schedule(static)

@@ -98,17 +98,19 @@ void Propagator::rebuild_lists() {
     ++rebuilds_;
 }
 
-void Propagator::evaluate(double step_dt) {
+void Propagator::lists_and_gradient() {
     if (lists_stale()) {
         rebuild_lists();
     } else {
         auto s = timers_.scope(Phase::Ghosts);
         update_ghosts(P_);
     }
-    {
-        auto s = timers_.scope(Phase::GradientPass);
-        gradient_pass(P_, nl_, cfg_.sph, ws_);
-    }
+    auto s = timers_.scope(Phase::GradientPass);
+    gradient_pass(P_, nl_, cfg_.sph, ws_);
+}
+
+void Propagator::evaluate(double step_dt) {
+    lists_and_gradient();
     {
         auto s = timers_.scope(Phase::Constitutive);
         constitutive_pass(P_, cfg_.material, cfg_.sph.density_form, ws_.records);

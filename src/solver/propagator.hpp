@@ -107,6 +107,7 @@ private:
     /// hourglass penalty (Particles::keeps_corr, ghosts_carry_L).
     void fit_fields();
     void evaluate(double step_dt = 0.0);  ///< step_dt: the step being taken (0 at t = 0)
+    void lists_and_gradient();            ///< ghosts, lists where stale, then the gradient pass
     bool lists_stale() const;  ///< true once particles may have crossed the skin since the last build
     void rebuild_lists();
     void save_step_start();        ///< the state and the rates below
