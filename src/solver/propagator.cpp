@@ -331,6 +331,7 @@ MemoryUse Propagator::memory_use() const {
     MemoryUse m;
     m.particles = P_.heap_bytes() + heap_bytes(mu_max_);
     m.step_start = v0_.heap_bytes() + a0_.heap_bytes() + S0_.heap_bytes() + dS0_.heap_bytes() +
+                   L_start_.heap_bytes() +
                    heap_bytes(rho0_, e0_, drho0_, de0_, epsp0_, pw_, pw_eps_, h0_, dh0_);
     m.neighbor_lists = nl_.heap_bytes();
     m.pair_data = heap_bytes(ws_.pair_off, ws_.keep_off, ws_.pair_n, ws_.pair_blocks);

@@ -49,7 +49,7 @@ struct PropagatorConfig {
 /// Heap bytes the propagator has in use, by part (core/heap_bytes.hpp).
 struct MemoryUse {
     std::size_t particles = 0;       ///< state, derived fields and rates of reals and ghosts
-    std::size_t step_start = 0;      ///< the corrector's copies of the step-start state and rates
+    std::size_t step_start = 0;      ///< the step-start state and rates (the central step: and L_a)
     std::size_t neighbor_lists = 0;  ///< list offsets, and indices at the most the lists have held
     std::size_t pair_data = 0;       ///< pass 1 -> pass 2: kernel factors, keep bits over the lists, offsets
     std::size_t pass_records = 0;    ///< the packed neighbour records of the two passes (one buffer)
