@@ -117,8 +117,12 @@ void print_dry_run(const RunConfig& cfg, const Particles& initial) {
     const int threads = cfg.threads > 0 ? cfg.threads : omp_get_max_threads();
     // Whole-run throughput per thread on this project's machine (docs/performance.md, N = 17269: 5e5-9e5
     // with a fixed h, ~0.7 of that with a variable one); an estimate only.
-    // The leapfrog evaluates twice a step: half the particle-steps per second.
-    const double evals = cfg.prop.integrator == Integrator::Leapfrog ? 2.0 : 1.0;
+    // The leapfrog evaluates twice a step: half the particle-steps per second. The central step's one
+    // evaluation, second constitutive update and pass on the last pairs cost ~1.3 evaluations (its whole
+    // run at 0.63-0.73 of the leapfrog's, docs/performance.md, "The central step").
+    const double evals = cfg.prop.integrator == Integrator::Leapfrog  ? 2.0
+                         : cfg.prop.integrator == Integrator::Central ? 1.35
+                                                                      : 1.0;
     const double rate = (cfg.prop.sph.variable_h ? 4.5e5 : 6.5e5) * threads / evals;
     const double t_lo = cfg.stop.automatic ? cfg.stop.t_min + cfg.stop.t_window : cfg.stop.t_end;
     const double t_hi = cfg.stop.automatic ? cfg.stop.t_max : cfg.stop.t_end;
