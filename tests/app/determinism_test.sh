@@ -19,27 +19,23 @@ cmp "$d/s1/census.csv" "$d/s2/census.csv"
 n=$(grep -o '"plane_reflections": [0-9]*' "$d/s1/summary.json" | grep -o '[0-9]*$')
 [ "$n" -gt 0 ]
 echo "with $n plane reflections: fragments.csv identical ($(wc -l < "$d/s1/fragments.csv") lines)"
+# same_bits TAG WHAT OPTIONS...: the run on 1 and 2 threads (in $d/TAG1, $d/TAG2) gives the same files.
+same_bits() {
+  local tag=$1 what=$2
+  shift 2
+  "$bin" run "$@" --threads 1 --out "$d/${tag}1" -q > /dev/null
+  "$bin" run "$@" --threads 2 --out "$d/${tag}2" -q > /dev/null
+  cmp "$d/${tag}1/fragments.csv" "$d/${tag}2/fragments.csv"
+  cmp "$d/${tag}1/census.csv" "$d/${tag}2/census.csv"
+  echo "$what: fragments.csv identical ($(wc -l < "$d/${tag}1/fragments.csv") lines)"
+}
 # LS-DYNA's scheme (variable h, plain gradients) in the same spray: h and the lists it sizes, too.
 lsd=(--set impact.velocity="1.2 km/s" --set sph.scheme=ls-dyna --set run.t_end="10 us")
-"$bin" run "${lsd[@]}" --threads 1 --out "$d/l1" -q > /dev/null
-"$bin" run "${lsd[@]}" --threads 2 --out "$d/l2" -q > /dev/null
-cmp "$d/l1/fragments.csv" "$d/l2/fragments.csv"
-cmp "$d/l1/census.csv" "$d/l2/census.csv"
-echo "sph.scheme = ls-dyna: fragments.csv identical ($(wc -l < "$d/l1/fragments.csv") lines)"
+same_bits l "sph.scheme = ls-dyna" "${lsd[@]}"
 # The leapfrog integrator (two evaluations a step) at LS-DYNA's Courant number, in the same spray.
-lf=("${lsd[@]}" --set sph.integrator=leapfrog --set sph.cfl=0.9)
-"$bin" run "${lf[@]}" --threads 1 --out "$d/f1" -q > /dev/null
-"$bin" run "${lf[@]}" --threads 2 --out "$d/f2" -q > /dev/null
-cmp "$d/f1/fragments.csv" "$d/f2/fragments.csv"
-cmp "$d/f1/census.csv" "$d/f2/census.csv"
-echo "sph.integrator = leapfrog: fragments.csv identical ($(wc -l < "$d/f1/fragments.csv") lines)"
+same_bits f "sph.integrator = leapfrog" "${lsd[@]}" --set sph.integrator=leapfrog --set sph.cfl=0.9
 # The central-difference step (one evaluation a step) at the same Courant number, in the same spray.
-ce=("${lsd[@]}" --set sph.integrator=central --set sph.cfl=0.9)
-"$bin" run "${ce[@]}" --threads 1 --out "$d/c1" -q > /dev/null
-"$bin" run "${ce[@]}" --threads 2 --out "$d/c2" -q > /dev/null
-cmp "$d/c1/fragments.csv" "$d/c2/fragments.csv"
-cmp "$d/c1/census.csv" "$d/c2/census.csv"
-echo "sph.integrator = central: fragments.csv identical ($(wc -l < "$d/c1/fragments.csv") lines)"
+same_bits c "sph.integrator = central" "${lsd[@]}" --set sph.integrator=central --set sph.cfl=0.9
 # summary.json counts the evaluations: two a step with the leapfrog, one with the predictor-corrector.
 num() { grep -o "\"$1\": [0-9]*" "$2" | grep -o '[0-9]*$'; }
 [ "$(num evaluations "$d/f1/summary.json")" -eq $((2 * $(num steps "$d/f1/summary.json"))) ] \
