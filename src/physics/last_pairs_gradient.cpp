@@ -111,9 +111,9 @@ template <int Level>
 [[gnu::always_inline]] inline void block(const Particles& P, const SphParams& sp, const PassWorkspace& ws,
                                          MatField& L, std::size_t i0, std::size_t i1) {
     thread_local Scratch scr;  // per thread, kept: nothing is allocated once warm
-    const bool single = ws.pairs(i0).f32 != nullptr;
     for (std::size_t i = i0; i < i1; ++i)
-        single ? particle<Level, true>(P, sp, ws, L, i, scr) : particle<Level, false>(P, sp, ws, L, i, scr);
+        sp.single_pairs ? particle<Level, true>(P, sp, ws, L, i, scr)
+                        : particle<Level, false>(P, sp, ws, L, i, scr);
 }
 
 void block_baseline(const Particles& P, const SphParams& sp, const PassWorkspace& ws, MatField& L,

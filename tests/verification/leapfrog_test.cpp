@@ -40,7 +40,7 @@ TEST(Leapfrog, SpinningSphereKeepsLinearAndAngularMomentum) {
 // momentum holds to round-off. Angular momentum holds to round-off only where the forces have zero net
 // torque at every step: with corrected gradients, where pass 2 weighs its pairs with the volumes pass 1
 // formed C with, which the central step does not (pass 1 runs before the density is advanced), so the
-// bound is looser; the ls-dyna scheme's plain gradients keep it with no integrator (|dL|/L 7.9e-2 over
+// bound is looser. With the ls-dyna scheme's plain gradients no integrator keeps it (|dL|/L 7.9e-2 over
 // these 300 steps with the leapfrog as well).
 TEST(Leapfrog, CentralStepKeepsLinearAndAngularMomentum) {
     const RunConfig cfg =
