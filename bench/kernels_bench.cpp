@@ -61,6 +61,21 @@ static void force(benchmark::State& st, Isa isa) {
     per_particle(st, P.n_real);
 }
 
+/// The central step's velocity gradient on the last pairs (gradient_on_last_pairs), on pass 2's records and
+/// the stored factors of the ls-dyna scheme (sph.integrator = "central").
+static void last_pairs_gradient(benchmark::State& st, Isa isa) {
+    State& s = state_ls_dyna();
+    Particles P = s.prop.particles();
+    PassWorkspace ws;
+    gradient_pass(P, s.prop.neighbors(), s.cfg.prop.sph, ws);
+    Field mu;
+    force_pass(P, s.cfg.prop.sph, ws, mu, 0.0);
+    MatField L;
+    L.resize(P.n_real);
+    for (auto _ : st) gradient_on_last_pairs(P, s.cfg.prop.sph, ws, L, isa);
+    per_particle(st, P.n_real);
+}
+
 /// Each kernel at the best level, and at each level K as .../level:K.
 #define FRAGSPH_BENCH_LEVELS(Name, fn)                     \
     static void BM_##Name(benchmark::State& st) {          \
@@ -77,6 +92,7 @@ FRAGSPH_BENCH_LEVELS(NeighborSearch, neighbor_search);
 FRAGSPH_BENCH_LEVELS(GradientPass, gradient);
 FRAGSPH_BENCH_LEVELS(GradientPassLsDyna, gradient_ls_dyna);
 FRAGSPH_BENCH_LEVELS(ForcePass, force);
+FRAGSPH_BENCH_LEVELS(LastPairsGradient, last_pairs_gradient);
 
 /// Diagnostic: the force pass with each particle's pairs pointed at the 32 records after its own (all in
 /// L1), the arithmetic unchanged (the pair loop has no data-dependent branch). Its time against

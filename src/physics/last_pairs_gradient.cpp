@@ -16,34 +16,68 @@ namespace fragsph {
 namespace {
 
 #if FRAGSPH_ISA_LEVELS
-/// Stage 1 at AVX2, four pairs at a time: the first two quarters of four records (x y z vx | vy vz vol
-/// mass) transposed into columns, the differences and weights formed by the scalar loop's operations in
-/// its order. Returns the pairs done; the scalar loop takes the rest.
+/// The 9 sums of lanes 4 half .. 4 half + 3 over the whole groups of four pairs that fall in them (group g
+/// in lanes 4 (g mod 2)): each record's first two quarters (x y z vx | vy vz vol mass) transposed and
+/// folded straight into nine register sums, so no column is stored and read back. The lane loop's
+/// operations in its order (g = d (vol f), sum += du g) give the same bits here with d = x_j - x_i, its
+/// negation, and the products subtracted: IEEE subtraction and products are exact under a sign change,
+/// and the particle's fields then enter only as memory operands, which leaves the sixteen registers to the
+/// nine sums and the transposes (GCC spilled the sums every iteration otherwise).
 template <class FT>
-[[gnu::target("arch=x86-64-v3")]] std::uint32_t gather_v3(const ForceNode* nodes, const ForceNode& me,
-                                                          const std::uint32_t* pj, const FT* pf,
-                                                          std::uint32_t m, double* const col[7]) {
-    const __m256d x = _mm256_broadcast_sd(&me.x), y = _mm256_broadcast_sd(&me.y),
-                  z = _mm256_broadcast_sd(&me.z), vx = _mm256_broadcast_sd(&me.vx),
-                  vy = _mm256_broadcast_sd(&me.vy), vz = _mm256_broadcast_sd(&me.vz);
-    std::uint32_t s = 0;
-    for (; s + 4 <= m; s += 4) {
+[[gnu::target("arch=x86-64-v3"), gnu::always_inline]] inline void sum_half(const ForceNode* nodes,
+                                                                           const ForceNode& me,
+                                                                           const std::uint32_t* pj,
+                                                                           const FT* pf, std::uint32_t full,
+                                                                           int half, double (*acc)[8]) {
+    const __m256d z0 = _mm256_setzero_pd();
+    __m256d a0 = z0, a1 = z0, a2 = z0, a3 = z0, a4 = z0, a5 = z0, a6 = z0, a7 = z0, a8 = z0;
+    const __m256d mx = _mm256_broadcast_sd(&me.x), my = _mm256_broadcast_sd(&me.y),
+                  mz = _mm256_broadcast_sd(&me.z), mvx = _mm256_broadcast_sd(&me.vx),
+                  mvy = _mm256_broadcast_sd(&me.vy), mvz = _mm256_broadcast_sd(&me.vz);
+    for (std::uint32_t s = 4 * half; s + 4 <= full; s += 8) {
         const double* rec[4];
         for (int q = 0; q < 4; ++q) rec[q] = &nodes[pj[s + q]].x;
         __m256d c[4];
-        avx2::quarter(rec, 0, c);
-        _mm256_storeu_pd(col[0] + s, _mm256_sub_pd(x, c[0]));
-        _mm256_storeu_pd(col[1] + s, _mm256_sub_pd(y, c[1]));
-        _mm256_storeu_pd(col[2] + s, _mm256_sub_pd(z, c[2]));
-        _mm256_storeu_pd(col[3] + s, _mm256_sub_pd(c[3], vx));
         avx2::quarter(rec, 1, c);
-        _mm256_storeu_pd(col[4] + s, _mm256_sub_pd(c[0], vy));
-        _mm256_storeu_pd(col[5] + s, _mm256_sub_pd(c[1], vz));
-        _mm256_storeu_pd(col[6] + s, _mm256_mul_pd(c[2], avx2::load_factors(pf + s)));
+        const __m256d v = _mm256_sub_pd(c[0], mvy), w = _mm256_sub_pd(c[1], mvz),
+                      fv = _mm256_mul_pd(c[2], avx2::load_factors(pf + s));
+        avx2::quarter(rec, 0, c);
+        const __m256d u = _mm256_sub_pd(c[3], mvx);
+        const __m256d gx = _mm256_mul_pd(_mm256_sub_pd(c[0], mx), fv);  // -g_x
+        a0 = _mm256_sub_pd(a0, _mm256_mul_pd(u, gx)), a3 = _mm256_sub_pd(a3, _mm256_mul_pd(v, gx));
+        a6 = _mm256_sub_pd(a6, _mm256_mul_pd(w, gx));
+        const __m256d gy = _mm256_mul_pd(_mm256_sub_pd(c[1], my), fv);
+        a1 = _mm256_sub_pd(a1, _mm256_mul_pd(u, gy)), a4 = _mm256_sub_pd(a4, _mm256_mul_pd(v, gy));
+        a7 = _mm256_sub_pd(a7, _mm256_mul_pd(w, gy));
+        const __m256d gz = _mm256_mul_pd(_mm256_sub_pd(c[2], mz), fv);
+        a2 = _mm256_sub_pd(a2, _mm256_mul_pd(u, gz)), a5 = _mm256_sub_pd(a5, _mm256_mul_pd(v, gz));
+        a8 = _mm256_sub_pd(a8, _mm256_mul_pd(w, gz));
     }
-    return s;
+    const __m256d out[9] = {a0, a1, a2, a3, a4, a5, a6, a7, a8};
+    for (int c = 0; c < 9; ++c) _mm256_storeu_pd(acc[c] + 4 * half, out[c]);
+}
+
+/// The sums of the whole groups of four pairs into acc (every lane written). Returns the pairs done; the
+/// scalar tail adds the rest in their lanes, after them, as the lane loop would.
+template <class FT>
+[[gnu::target("arch=x86-64-v3")]] std::uint32_t sums_v3(const ForceNode* nodes, const ForceNode& me,
+                                                        const std::uint32_t* pj, const FT* pf,
+                                                        std::uint32_t m, double (*acc)[8]) {
+    const std::uint32_t full = m / 4 * 4;
+    sum_half(nodes, me, pj, pf, full, 0, acc);
+    sum_half(nodes, me, pj, pf, full, 1, acc);
+    return full;
 }
 #endif
+
+/// The stored kernel factor of pair k, in double whichever precision holds it.
+template <bool Single>
+[[gnu::always_inline]] inline double factor(const PairSpan& span, std::uint32_t k) {
+    if constexpr (Single)
+        return static_cast<double>(span.f32[k]);
+    else
+        return span.f[k];
+}
 
 struct Scratch {
     std::vector<std::uint32_t> j;
@@ -55,44 +89,53 @@ template <int Level, bool Single>
                                             MatField& L, std::size_t i, Scratch& scr) {
     const ForceNode* nodes = ws.records.force();
     const PairSpan span = ws.pairs(i);
-    const std::uint32_t m = span.n, m_pad = lanes::padded(m);
+    const std::uint32_t m = span.n;
     if (scr.j.size() < m + 16) scr.j.resize(m + 16);
-    if (scr.col.size() < 7 * std::size_t{m_pad}) scr.col.resize(7 * std::size_t{m_pad});
     std::uint32_t* pj = scr.j.data();
     unpack_pair_indices<Level>(span, pj);
-    double *X = scr.col.data(), *Y = X + m_pad, *Z = Y + m_pad, *U = Z + m_pad, *V = U + m_pad,
-           *W = V + m_pad, *FV = W + m_pad;
     const ForceNode& me = nodes[i];
+    alignas(64) double acc[9][lanes::kLanes] = {};
     std::uint32_t k = 0;
 #if FRAGSPH_ISA_LEVELS
     if constexpr (Level >= 3) {  // AVX-512 has AVX2's instructions: the same loop, the same bits
-        double* const col[7] = {X, Y, Z, U, V, W, FV};
         if constexpr (Single)
-            k = gather_v3(nodes, me, pj, span.f32, m, col);
+            k = sums_v3(nodes, me, pj, span.f32, m, acc);
         else
-            k = gather_v3(nodes, me, pj, span.f, m, col);
+            k = sums_v3(nodes, me, pj, span.f, m, acc);
+        for (; k < m; ++k) {  // the tail, each pair in its lane after the groups before it
+            const ForceNode& nb = nodes[pj[k]];
+            const double fv = nb.vol * factor<Single>(span, k);
+            const double gx = (me.x - nb.x) * fv, gy = (me.y - nb.y) * fv, gz = (me.z - nb.z) * fv;
+            const double u = nb.vx - me.vx, v = nb.vy - me.vy, w = nb.vz - me.vz;
+            double* a[9];
+            for (int c = 0; c < 9; ++c) a[c] = &acc[c][k % lanes::kLanes];
+            *a[0] += u * gx, *a[1] += u * gy, *a[2] += u * gz, *a[3] += v * gx, *a[4] += v * gy;
+            *a[5] += v * gz, *a[6] += w * gx, *a[7] += w * gy, *a[8] += w * gz;
+        }
     }
 #endif
-    for (; k < m; ++k) {  // the pairs, or what the wide loop left of them
-        const ForceNode& nb = nodes[pj[k]];
-        X[k] = me.x - nb.x, Y[k] = me.y - nb.y, Z[k] = me.z - nb.z;
-        U[k] = nb.vx - me.vx, V[k] = nb.vy - me.vy, W[k] = nb.vz - me.vz;
-        if constexpr (Single)
-            FV[k] = nb.vol * static_cast<double>(span.f32[k]);
-        else
-            FV[k] = nb.vol * span.f[k];
-    }
-    for (std::uint32_t k = m; k < m_pad; ++k) X[k] = Y[k] = Z[k] = U[k] = V[k] = W[k] = FV[k] = 0.0;
-    alignas(64) double acc[9][lanes::kLanes] = {};
-    for (std::size_t k0 = 0; k0 < m_pad; k0 += lanes::kLanes) {
-        const double *x = X + k0, *y = Y + k0, *z = Z + k0, *u = U + k0, *v = V + k0, *w = W + k0;
-        const double* fv = FV + k0;
+    if constexpr (Level < 3) {
+        const std::uint32_t m_pad = lanes::padded(m);
+        if (scr.col.size() < 7 * std::size_t{m_pad}) scr.col.resize(7 * std::size_t{m_pad});
+        double *X = scr.col.data(), *Y = X + m_pad, *Z = Y + m_pad, *U = Z + m_pad, *V = U + m_pad,
+               *W = V + m_pad, *FV = W + m_pad;
+        for (; k < m; ++k) {  // stage 1: the pairs' differences and weights
+            const ForceNode& nb = nodes[pj[k]];
+            X[k] = me.x - nb.x, Y[k] = me.y - nb.y, Z[k] = me.z - nb.z;
+            U[k] = nb.vx - me.vx, V[k] = nb.vy - me.vy, W[k] = nb.vz - me.vz;
+            FV[k] = nb.vol * factor<Single>(span, k);
+        }
+        for (std::uint32_t k = m; k < m_pad; ++k) X[k] = Y[k] = Z[k] = U[k] = V[k] = W[k] = FV[k] = 0.0;
+        for (std::size_t k0 = 0; k0 < m_pad; k0 += lanes::kLanes) {  // stage 2: the sums in the 8 lanes
+            const double *x = X + k0, *y = Y + k0, *z = Z + k0, *u = U + k0, *v = V + k0, *w = W + k0;
+            const double* fv = FV + k0;
 #pragma omp simd
-        for (std::size_t l = 0; l < lanes::kLanes; ++l) {
-            const double gx = x[l] * fv[l], gy = y[l] * fv[l], gz = z[l] * fv[l];
-            acc[0][l] += u[l] * gx, acc[1][l] += u[l] * gy, acc[2][l] += u[l] * gz;
-            acc[3][l] += v[l] * gx, acc[4][l] += v[l] * gy, acc[5][l] += v[l] * gz;
-            acc[6][l] += w[l] * gx, acc[7][l] += w[l] * gy, acc[8][l] += w[l] * gz;
+            for (std::size_t l = 0; l < lanes::kLanes; ++l) {
+                const double gx = x[l] * fv[l], gy = y[l] * fv[l], gz = z[l] * fv[l];
+                acc[0][l] += u[l] * gx, acc[1][l] += u[l] * gy, acc[2][l] += u[l] * gz;
+                acc[3][l] += v[l] * gx, acc[4][l] += v[l] * gy, acc[5][l] += v[l] * gz;
+                acc[6][l] += w[l] * gx, acc[7][l] += w[l] * gy, acc[8][l] += w[l] * gz;
+            }
         }
     }
     Mat3 A;

@@ -93,38 +93,41 @@ TEST(ForcePass, UniformStressGivesNoInteriorForce) {
 // fields), so the records' velocities were replaced by the new ones, ghosts' included were there any.
 // Every instruction-set level this CPU has gives the same bits.
 TEST(GradientOnLastPairs, IsPassOnesGradientToTheBitAndFollowsTheVelocities) {
-    for (const bool corrected : {true, false}) {
-        Mat3 grad;
-        grad << 1.0, 2.0, -0.5, 0.3, -1.0, 0.7, 0.0, 0.4, 2.0;
-        PassSetup s = sphere_with_field(grad);
-        for (std::size_t i = 0; i < s.P.n_real; ++i)  // a nonlinear part, so that L varies
-            s.P.v.x[i] += 1e3 * s.P.r.y[i] * s.P.r.z[i];
-        s.sp.corrected = corrected;
-        gradient_pass(s.P, s.nl, s.sp, s.ws);
-        for (std::size_t i = 0; i < s.P.n_real; ++i) {
-            put_stress(s.ws.records, i, Mat3::Identity() * -1e8);
-            s.P.cs[i] = 5000.0;
+    for (const bool corrected : {true, false})
+        for (const bool single : {false, true}) {
+            Mat3 grad;
+            grad << 1.0, 2.0, -0.5, 0.3, -1.0, 0.7, 0.0, 0.4, 2.0;
+            PassSetup s = sphere_with_field(grad);
+            for (std::size_t i = 0; i < s.P.n_real; ++i)  // a nonlinear part, so that L varies
+                s.P.v.x[i] += 1e3 * s.P.r.y[i] * s.P.r.z[i];
+            s.sp.corrected = corrected;
+            s.sp.single_pairs = single;
+            gradient_pass(s.P, s.nl, s.sp, s.ws);
+            for (std::size_t i = 0; i < s.P.n_real; ++i) {
+                put_stress(s.ws.records, i, Mat3::Identity() * -1e8);
+                s.P.cs[i] = 5000.0;
+            }
+            Field mu;
+            force_pass(s.P, s.sp, s.ws, mu);
+            MatField L;
+            L.resize(s.P.n_real);
+            for (Isa isa : supported_isas()) {  // pass 1 ran at the best level; every level gives its bits
+                gradient_on_last_pairs(s.P, s.sp, s.ws, L, isa);
+                std::size_t differ = 0;
+                for (std::size_t i = 0; i < s.P.n_real; ++i)
+                    for (int c = 0; c < 9; ++c) differ += L.c[c][i] != s.P.L.c[c][i] ? 1 : 0;
+                EXPECT_EQ(differ, 0u) << (corrected ? "corrected" : "plain") << (single ? ", single" : "")
+                                      << ", " << isa_name(isa);
+            }
+            if (!corrected) continue;
+            Mat3 other;
+            other << -0.4, 0.1, 0.9, 1.5, 0.2, -0.3, 0.8, -1.1, 0.6;
+            for (std::size_t i = 0; i < s.P.n_real; ++i) s.P.v.set(i, other * s.P.r.get(i));
+            gradient_on_last_pairs(s.P, s.sp, s.ws, L);
+            double worst = 0.0;
+            for (std::size_t i = 0; i < s.P.n_real; ++i) worst = std::max(worst, (L.get(i) - other).norm());
+            EXPECT_LT(worst, (single ? 1e-6 : 1e-10) * other.norm());
         }
-        Field mu;
-        force_pass(s.P, s.sp, s.ws, mu);
-        MatField L;
-        L.resize(s.P.n_real);
-        for (Isa isa : supported_isas()) {  // pass 1 ran at the best level; every level gives its bits
-            gradient_on_last_pairs(s.P, s.sp, s.ws, L, isa);
-            std::size_t differ = 0;
-            for (std::size_t i = 0; i < s.P.n_real; ++i)
-                for (int c = 0; c < 9; ++c) differ += L.c[c][i] != s.P.L.c[c][i] ? 1 : 0;
-            EXPECT_EQ(differ, 0u) << (corrected ? "corrected" : "plain") << ", " << isa_name(isa);
-        }
-        if (!corrected) continue;
-        Mat3 other;
-        other << -0.4, 0.1, 0.9, 1.5, 0.2, -0.3, 0.8, -1.1, 0.6;
-        for (std::size_t i = 0; i < s.P.n_real; ++i) s.P.v.set(i, other * s.P.r.get(i));
-        gradient_on_last_pairs(s.P, s.sp, s.ws, L);
-        double worst = 0.0;
-        for (std::size_t i = 0; i < s.P.n_real; ++i) worst = std::max(worst, (L.get(i) - other).norm());
-        EXPECT_LT(worst, 1e-10 * other.norm());
-    }
 }
 
 // Monaghan (2000): R acts on the tensile principal stresses only, R' = -epsilon sigma' / rho^2, rotated back.
