@@ -52,19 +52,19 @@ struct Slab {
 
 /// scheme: a sph.scheme, or "ls-dyna-density" for ls-dyna with sph.momentum_form = "density", or
 /// "ls-dyna-leapfrog" for ls-dyna with sph.integrator = "leapfrog" at LS-DYNA's Courant number 0.9,
-/// "ls-dyna-central" for ls-dyna with sph.integrator = "central" at 0.9; a
-/// "-single" suffix sets sph.pair_precision = "single".
+/// "ls-dyna-central" for ls-dyna with sph.integrator = "central" at 0.9, "corrected-central" for the
+/// corrected scheme with the central step at 0.9; a "-single" suffix sets sph.pair_precision = "single".
 inline RunConfig slab_config(double V, const std::string& strength, const std::string& length = "10 mm",
                              std::string scheme = "corrected") {
     const bool single = scheme.ends_with("-single");
     if (single) scheme.resize(scheme.size() - 7);
     const bool density = scheme == "ls-dyna-density", leapfrog = scheme == "ls-dyna-leapfrog",
-               central = scheme == "ls-dyna-central";
+               central = scheme == "ls-dyna-central" || scheme == "corrected-central";
     return config_from(
         example_deck("planar-impact.toml"),
         {"impact.velocity=" + std::to_string(V), "material.strength=" + strength, "output.vtu_every=0",
          std::string("sph.pair_precision=") + (single ? "single" : "double"), "body.length=" + length,
-         "sph.scheme=" + (density || leapfrog || central ? std::string("ls-dyna") : scheme),
+         "sph.scheme=" + (scheme.starts_with("ls-dyna") ? std::string("ls-dyna") : std::string("corrected")),
          std::string("sph.momentum_form=") + (density ? "density" : "volume"),
          std::string("sph.integrator=") + (leapfrog  ? "leapfrog"
                                            : central ? "central"

@@ -64,8 +64,8 @@ INSTANTIATE_TEST_SUITE_P(
     ::testing::Combine(::testing::Values(300.0, 600.0, 1000.0),
                        ::testing::Values(std::string("corrected"), std::string("ls-dyna"),
                                          std::string("ls-dyna-density"), std::string("ls-dyna-leapfrog"),
-                                         std::string("ls-dyna-central"), std::string("corrected-single"),
-                                         std::string("ls-dyna-single"))),
+                                         std::string("ls-dyna-central"), std::string("corrected-central"),
+                                         std::string("corrected-single"), std::string("ls-dyna-single"))),
     [](const auto& info) {
         std::string s = std::get<1>(info.param);
         std::erase(s, '-');
