@@ -179,11 +179,15 @@ void block_baseline(const Particles& P, const SphParams& sp, const PassWorkspace
 
 }  // namespace
 
-void gradient_on_last_pairs(const Particles& P, const SphParams& sp, PassWorkspace& ws, MatField& L,
-                            Isa isa) {
+void gradient_on_last_pairs(const Particles& P, const SphParams& sp, PassWorkspace& ws, MatField& L, Isa isa,
+                            RecordTwins twin) {
 #pragma omp parallel for schedule(static)
     for (std::size_t j = 0; j < P.size(); ++j) {  // the records' velocities: those of P, ghosts' included
         ForceNode& r = ws.records.force_mut(j);
+        r.vx = P.v.x[j], r.vy = P.v.y[j], r.vz = P.v.z[j];
+    }
+    for (const auto& [rec, j] : twin) {
+        ForceNode& r = ws.records.force_mut(rec);
         r.vx = P.v.x[j], r.vy = P.v.y[j], r.vz = P.v.z[j];
     }
     const std::size_t n = P.n_real;
@@ -204,8 +208,9 @@ void gradient_on_last_pairs(const Particles& P, const SphParams& sp, PassWorkspa
     (void)isa;
 }
 
-void gradient_on_last_pairs(const Particles& P, const SphParams& sp, PassWorkspace& ws, MatField& L) {
-    gradient_on_last_pairs(P, sp, ws, L, best_isa());
+void gradient_on_last_pairs(const Particles& P, const SphParams& sp, PassWorkspace& ws, MatField& L,
+                            RecordTwins twin) {
+    gradient_on_last_pairs(P, sp, ws, L, best_isa(), twin);
 }
 
 }  // namespace fragsph

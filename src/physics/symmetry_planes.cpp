@@ -2,7 +2,10 @@
  *  @brief Mirror ghost construction and synchronisation. */
 #include "physics/symmetry_planes.hpp"
 
+#include <algorithm>
+#include <array>
 #include <cmath>
+#include <cstdint>
 
 namespace fragsph {
 
@@ -153,17 +156,64 @@ void reflect(Particles& P, std::size_t i, int a, double position) {
 }  // namespace
 
 std::size_t reflect_crossed(Particles& P, const std::vector<SymmetryPlane>& planes,
-                            const std::vector<int>& sides) {
+                            const std::vector<int>& sides,
+                            std::vector<std::pair<std::uint32_t, unsigned>>* crossed) {
     std::size_t count = 0;
+    if (crossed) crossed->clear();
     for (std::size_t q = 0; q < planes.size(); ++q) {
         if (sides[q] == 0) continue;
         const Field& x = P.r.axis(planes[q].axis);
-        // Serial: the scan is one compare per real, and a run has some tens of reflections in all.
+        // Serial: the scan is one compare per real, and a few reals cross in a step.
         for (std::size_t i = 0; i < P.n_real; ++i)
-            if (sides[q] * (x[i] - planes[q].position) < 0.0)
+            if (sides[q] * (x[i] - planes[q].position) < 0.0) {
                 reflect(P, i, planes[q].axis, planes[q].position), ++count;
+                if (crossed) crossed->emplace_back(static_cast<std::uint32_t>(i), 1u << planes[q].axis);
+            }
+    }
+    if (crossed && planes.size() > 1) {  // one entry a real, its axes' bits together
+        std::sort(crossed->begin(), crossed->end());
+        std::size_t m = 0;
+        for (const auto& [i, bits] : *crossed)
+            if (m > 0 && (*crossed)[m - 1].first == i)
+                (*crossed)[m - 1].second |= bits;
+            else
+                (*crossed)[m++] = {i, bits};
+        crossed->resize(m);
     }
     return count;
+}
+
+bool record_twins(const Particles& P, std::span<const std::pair<std::uint32_t, unsigned>> crossed,
+                  std::vector<std::pair<std::uint32_t, std::uint32_t>>& twins) {
+    constexpr std::uint32_t none = UINT32_MAX;
+    // family[c][F]: the member of reflected real c mirrored on the axes F (F = 0: the real itself).
+    std::vector<std::array<std::uint32_t, 8>> family(crossed.size());
+    for (std::size_t c = 0; c < crossed.size(); ++c) family[c].fill(none), family[c][0] = crossed[c].first;
+    const std::size_t n = P.n_real;
+    for (std::size_t g = n; g < P.size(); ++g) {
+        const std::uint32_t src = P.ghost_src[g - n];
+        const auto it = std::lower_bound(crossed.begin(), crossed.end(), src,
+                                         [](const auto& e, std::uint32_t i) { return e.first < i; });
+        if (it == crossed.end() || it->first != src) continue;
+        std::uint32_t& slot =
+            family[static_cast<std::size_t>(it - crossed.begin())][P.ghost_flip[g - n] & 7u];
+        if (slot != none) return false;  // two images on one set of axes: no single twin
+        slot = static_cast<std::uint32_t>(g);
+    }
+    twins.clear();
+    for (std::size_t c = 0; c < crossed.size(); ++c)
+        for (unsigned F = 0; F < 8; ++F) {
+            if (family[c][F] == none) continue;
+            const std::uint32_t twin = family[c][F ^ crossed[c].second];
+            if (twin == none) return false;
+            twins.emplace_back(family[c][F], twin);
+        }
+    return true;
+}
+
+void mirror_tensor(MatField& X, std::size_t i, unsigned bits) {
+    if (X.c[0].empty()) return;
+    for (int c = 0; c < 9; ++c) X.c[c][i] *= mirror_sign(bits, c / 3, c % 3);
 }
 
 }  // namespace fragsph

@@ -11,6 +11,8 @@
  *  has let go, no pair joins it to a ghost across a contact plane, nor its ghosts to anyone. */
 #pragma once
 
+#include <span>
+#include <utility>
 #include <vector>
 
 #include "core/particles.hpp"
@@ -51,9 +53,22 @@ std::vector<int> body_sides(const Particles& P, const std::vector<SymmetryPlane>
 /// that twin: r_a -> 2 position - r_a, the a components of v, acc and the hourglass acceleration negated, and
 /// S, dS, corr and L mirrored as P X P (T is formed again before it is read). Exact by the mirror symmetry
 /// the planes express; it keeps every particle within reach of its ghosts. Returns the number of reflections
-/// (the lists must then be rebuilt).
+/// (the lists must then be rebuilt). With crossed, the reflected reals in index order, each with the bits
+/// of the axes it was reflected on (as Particles::ghost_flip counts them), replace its content.
 std::size_t reflect_crossed(Particles& P, const std::vector<SymmetryPlane>& planes,
-                            const std::vector<int>& sides);
+                            const std::vector<int>& sides,
+                            std::vector<std::pair<std::uint32_t, unsigned>>* crossed = nullptr);
+
+/// The records of the last pass 2 after reflect_crossed moved the reals `crossed` (its list): each member of
+/// a reflected real's family (the real and its ghosts, as built) is at the mirror of its record's place, so
+/// the member now at a record's place is its twin, mirrored on the crossed axes. Writes (record, twin) for
+/// every member into twins; false (twins unusable) where a twin is missing (no ghost on those axes).
+bool record_twins(const Particles& P, std::span<const std::pair<std::uint32_t, unsigned>> crossed,
+                  std::vector<std::pair<std::uint32_t, std::uint32_t>>& twins);
+
+/// M X M of real i's tensor X, M = diag of the flip signs of bits: exact, and its own inverse (nothing where
+/// X is empty, as C is without the correction).
+void mirror_tensor(MatField& X, std::size_t i, unsigned bits);
 
 /// Sign of a component in axis a of the reflection encoded by flip bits.
 inline double flip_sign(unsigned flip, int a) {

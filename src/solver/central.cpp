@@ -11,9 +11,17 @@
  *  Energy: the kinetic energy changes by dt/2 v^{n+1/2} . (F^n + F^{n+1}) (and a telescoping term), so each
  *  force's stress power is taken on v^{n+1/2} with its own geometry, stress and volumes; the viscous force
  *  a^{n+1} kicks about v^{n+1}, which v* is to O(dt^2). Where the last step's pairs are not at hand (the
- *  first step after a resume or a checkpoint, or after reals were reflected across a plane), L_a = L_b. */
+ *  first step after a resume or a checkpoint), L_a = L_b. A real reflected across a plane at the end of
+ *  the last step (finish_step) is its twin now, at the mirror of its record's place: the light pass gives
+ *  each record of its family (the real and its ghosts) the velocity of the member at that place now, forms
+ *  the real's L in the records' frame (C mirrored back) and mirrors it into the real's. */
+#include <cstdint>
+#include <utility>
+#include <vector>
+
 #include "physics/constitutive.hpp"
 #include "physics/sph_passes.hpp"
+#include "physics/symmetry_planes.hpp"
 #include "solver/propagator.hpp"
 
 namespace fragsph {
@@ -25,12 +33,14 @@ double stress_power(const Particles& P, const MatField& L, std::size_t i) {
     const Mat3 sigma = to_mat(P.S.get(i)) - P.p[i] * Mat3::Identity();
     return sigma.cwiseProduct(d).sum() / P.rho[i];
 }
+
 }  // namespace
 
 void Propagator::step_central() {
     const double dt = dt_;
     const std::size_t n = P_.n_real;
-    const bool last_pairs = built_;  // no resume, checkpoint or reflection since the last pass 2
+    std::vector<std::pair<std::uint32_t, std::uint32_t>> twins;  // empty unless reals were reflected
+    const bool last_pairs = last_pairs_ && (crossed_.empty() || record_twins(P_, crossed_, twins));
     if (L_start_.c[0].size() != n) L_start_.resize(n);
     de0_.resize(n);  // half the step-start power, then its difference with the new one
     {
@@ -45,8 +55,11 @@ void Propagator::step_central() {
     }
     if (last_pairs) {
         auto s = timers_.scope(Phase::GradientPass);
-        update_ghosts(P_);  // their v^{n+1/2}
-        gradient_on_last_pairs(P_, cfg_.sph, ws_, L_start_);
+        update_ghosts(P_);                                                       // their v^{n+1/2}
+        for (const auto& [i, bits] : crossed_) mirror_tensor(P_.corr, i, bits);  // C in the records' frame
+        gradient_on_last_pairs(P_, cfg_.sph, ws_, L_start_, twins);
+        for (const auto& [i, bits] : crossed_)
+            mirror_tensor(P_.corr, i, bits), mirror_tensor(L_start_, i, bits);
     }
     {
         auto s = timers_.scope(Phase::Integrate);
@@ -95,6 +108,7 @@ void Propagator::step_central() {
         auto s = timers_.scope(Phase::ForcePass);
         const double penalty_step = cfg_.sph.hourglass * cfg_.material.shear_modulus() * dt;
         force_pass(P_, cfg_.sph, ws_, mu_max_, penalty_step);
+        last_pairs_ = true;
     }
     {
         auto s = timers_.scope(Phase::Integrate);

@@ -121,6 +121,7 @@ void Propagator::evaluate(double step_dt) {
         const double penalty_step = cfg_.sph.hourglass * cfg_.material.shear_modulus() * step_dt;
         force_pass(P_, cfg_.sph, ws_, mu_max_, penalty_step);
     }
+    last_pairs_ = true;
     dt_ = stable_dt();
 }
 
@@ -294,7 +295,7 @@ void Propagator::finish_step(double dt) {
     }
     {
         auto s = timers_.scope(Phase::Ghosts);
-        if (const std::size_t k = reflect_crossed(P_, cfg_.planes, sides_); k > 0) {
+        if (const std::size_t k = reflect_crossed(P_, cfg_.planes, sides_, &crossed_); k > 0) {
             reflections_ += static_cast<long>(k);
             built_ = false;  // the reflected reals have new neighbours and ghosts
         }

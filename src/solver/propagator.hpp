@@ -73,7 +73,7 @@ public:
     PropagatorClock clock() const { return {t_, dt_, steps_, rebuilds_, reflections_, sides_}; }
     /// The next step rebuilds ghosts and lists whatever the guard says: done after every checkpoint, so a
     /// run resumed from it (which must build them) sums its pairs in the same order.
-    void rebuild_at_next_step() { built_ = false; }
+    void rebuild_at_next_step() { built_ = false, last_pairs_ = false; }
 
     /// Advances one step of dt(); throws NonFiniteError if the state goes non-finite.
     void step();
@@ -131,6 +131,10 @@ private:
     PassWorkspace ws_;
     ListGuard guard_;  // decides when the lists must be rebuilt
     bool built_ = false;
+    // The last pass 2's pairs and records stand for the central step's pass on them: no resume or
+    // checkpoint since, only reflections, whose reals crossed_ lists (with their axes' bits).
+    bool last_pairs_ = false;
+    std::vector<std::pair<std::uint32_t, unsigned>> crossed_;
     long rebuilds_ = 0, reflections_ = 0;
     std::vector<int> sides_;  // the body's side of each plane
     Timers timers_;

@@ -144,3 +144,11 @@ TEST(MirrorCrossing, HalfModelFollowsTheFullCollisionInTheLsDynaScheme) {
     half_model_follows_the_full_collision(
         {"body.diameter=1.6 mm", "impact.velocity=1.2 km/s", "sph.scheme=ls-dyna"});
 }
+
+// The same with the central step at LS-DYNA's Courant number: its pass on the last pairs reads the records of
+// a reflected real's family through their twins (record_twins), so the half model takes the full model's
+// step, in which nothing is reflected and every step has the step-start gradient.
+TEST(MirrorCrossing, HalfModelFollowsTheFullCollisionWithTheCentralStep) {
+    half_model_follows_the_full_collision({"body.diameter=1.6 mm", "impact.velocity=1.2 km/s",
+                                           "sph.scheme=ls-dyna", "sph.integrator=central", "sph.cfl=0.9"});
+}
