@@ -33,7 +33,6 @@ double stress_power(const Particles& P, const MatField& L, std::size_t i) {
     const Mat3 sigma = to_mat(P.S.get(i)) - P.p[i] * Mat3::Identity();
     return sigma.cwiseProduct(d).sum() / P.rho[i];
 }
-
 }  // namespace
 
 void Propagator::step_central() {
