@@ -1,10 +1,10 @@
 /** @file
  *  @brief The velocity gradient on the pairs of the last passes (sph.integrator = "central"): no support
- *  test and no kernel, the stored factors and pass 2's records. Per particle in two stages, as pass 1
- *  (gradient_pairs.cpp): the pairs' differences and weights gathered into a scratch (the indices unpacked
- *  from the keep bits as pass 2 unpacks them, by a permutation table at AVX2 and a compress at AVX-512;
- *  the records transposed four at a time at both), then the 9 sums in the 8 fixed lanes, each pair in the
- *  lane pass 1 summed it in, so every level gives pass 1's bits. */
+ *  test and no kernel, the stored factors and pass 2's records. Per particle: the pairs' indices unpacked
+ *  from the keep bits as pass 2 unpacks them (a permutation table at AVX2, a compress at AVX-512), then the
+ *  9 sums in the 8 fixed lanes, each pair in the lane pass 1 summed it in and by pass 1's operations, so
+ *  every level gives pass 1's bits: at AVX2 and AVX-512 the records transposed four at a time straight into
+ *  register sums, and one scalar pair term (add_pair) for what that leaves and for the baseline. */
 #include "core/thread_block.hpp"
 #include "physics/gather_avx2.hpp"
 #include "physics/pair_indices.hpp"
@@ -79,65 +79,40 @@ template <bool Single>
         return span.f[k];
 }
 
-struct Scratch {
-    std::vector<std::uint32_t> j;
-    std::vector<double> col;  // 7 columns of the padded pairs
-};
+/// Pair k's nine products added to lane k mod 8 of acc by the lane loop's operations in its order
+/// (g = d (vol f), sum += du g): the scalar form of the pair term.
+template <bool Single>
+[[gnu::always_inline]] inline void add_pair(double (*acc)[lanes::kLanes], const ForceNode& me,
+                                            const ForceNode& nb, const PairSpan& span, std::uint32_t k) {
+    const double fv = nb.vol * factor<Single>(span, k);
+    const double gx = (me.x - nb.x) * fv, gy = (me.y - nb.y) * fv, gz = (me.z - nb.z) * fv;
+    const double u = nb.vx - me.vx, v = nb.vy - me.vy, w = nb.vz - me.vz;
+    const std::uint32_t l = k % lanes::kLanes;
+    acc[0][l] += u * gx, acc[1][l] += u * gy, acc[2][l] += u * gz;
+    acc[3][l] += v * gx, acc[4][l] += v * gy, acc[5][l] += v * gz;
+    acc[6][l] += w * gx, acc[7][l] += w * gy, acc[8][l] += w * gz;
+}
 
 template <int Level, bool Single>
 [[gnu::always_inline]] inline void particle(const Particles& P, const SphParams& sp, const PassWorkspace& ws,
-                                            MatField& L, std::size_t i, Scratch& scr) {
+                                            MatField& L, std::size_t i, std::vector<std::uint32_t>& pj) {
     const ForceNode* nodes = ws.records.force();
     const PairSpan span = ws.pairs(i);
     const std::uint32_t m = span.n;
-    if (scr.j.size() < m + 16) scr.j.resize(m + 16);
-    std::uint32_t* pj = scr.j.data();
-    unpack_pair_indices<Level>(span, pj);
+    if (pj.size() < m + 16) pj.resize(m + 16);
+    unpack_pair_indices<Level>(span, pj.data());
     const ForceNode& me = nodes[i];
     alignas(64) double acc[9][lanes::kLanes] = {};
     std::uint32_t k = 0;
 #if FRAGSPH_ISA_LEVELS
     if constexpr (Level >= 3) {  // AVX-512 has AVX2's instructions: the same loop, the same bits
         if constexpr (Single)
-            k = sums_v3(nodes, me, pj, span.f32, m, acc);
+            k = sums_v3(nodes, me, pj.data(), span.f32, m, acc);
         else
-            k = sums_v3(nodes, me, pj, span.f, m, acc);
-        for (; k < m; ++k) {  // the tail, each pair in its lane after the groups before it
-            const ForceNode& nb = nodes[pj[k]];
-            const double fv = nb.vol * factor<Single>(span, k);
-            const double gx = (me.x - nb.x) * fv, gy = (me.y - nb.y) * fv, gz = (me.z - nb.z) * fv;
-            const double u = nb.vx - me.vx, v = nb.vy - me.vy, w = nb.vz - me.vz;
-            double* a[9];
-            for (int c = 0; c < 9; ++c) a[c] = &acc[c][k % lanes::kLanes];
-            *a[0] += u * gx, *a[1] += u * gy, *a[2] += u * gz, *a[3] += v * gx, *a[4] += v * gy;
-            *a[5] += v * gz, *a[6] += w * gx, *a[7] += w * gy, *a[8] += w * gz;
-        }
+            k = sums_v3(nodes, me, pj.data(), span.f, m, acc);
     }
 #endif
-    if constexpr (Level < 3) {
-        const std::uint32_t m_pad = lanes::padded(m);
-        if (scr.col.size() < 7 * std::size_t{m_pad}) scr.col.resize(7 * std::size_t{m_pad});
-        double *X = scr.col.data(), *Y = X + m_pad, *Z = Y + m_pad, *U = Z + m_pad, *V = U + m_pad,
-               *W = V + m_pad, *FV = W + m_pad;
-        for (; k < m; ++k) {  // stage 1: the pairs' differences and weights
-            const ForceNode& nb = nodes[pj[k]];
-            X[k] = me.x - nb.x, Y[k] = me.y - nb.y, Z[k] = me.z - nb.z;
-            U[k] = nb.vx - me.vx, V[k] = nb.vy - me.vy, W[k] = nb.vz - me.vz;
-            FV[k] = nb.vol * factor<Single>(span, k);
-        }
-        for (std::uint32_t k = m; k < m_pad; ++k) X[k] = Y[k] = Z[k] = U[k] = V[k] = W[k] = FV[k] = 0.0;
-        for (std::size_t k0 = 0; k0 < m_pad; k0 += lanes::kLanes) {  // stage 2: the sums in the 8 lanes
-            const double *x = X + k0, *y = Y + k0, *z = Z + k0, *u = U + k0, *v = V + k0, *w = W + k0;
-            const double* fv = FV + k0;
-#pragma omp simd
-            for (std::size_t l = 0; l < lanes::kLanes; ++l) {
-                const double gx = x[l] * fv[l], gy = y[l] * fv[l], gz = z[l] * fv[l];
-                acc[0][l] += u[l] * gx, acc[1][l] += u[l] * gy, acc[2][l] += u[l] * gz;
-                acc[3][l] += v[l] * gx, acc[4][l] += v[l] * gy, acc[5][l] += v[l] * gz;
-                acc[6][l] += w[l] * gx, acc[7][l] += w[l] * gy, acc[8][l] += w[l] * gz;
-            }
-        }
-    }
+    for (; k < m; ++k) add_pair<Single>(acc, me, nodes[pj[k]], span, k);  // after the groups before it
     Mat3 A;
     A << lanes::sum(acc[0]), lanes::sum(acc[1]), lanes::sum(acc[2]), lanes::sum(acc[3]), lanes::sum(acc[4]),
         lanes::sum(acc[5]), lanes::sum(acc[6]), lanes::sum(acc[7]), lanes::sum(acc[8]);
@@ -153,10 +128,10 @@ template <int Level, bool Single>
 template <int Level>
 [[gnu::always_inline]] inline void block(const Particles& P, const SphParams& sp, const PassWorkspace& ws,
                                          MatField& L, std::size_t i0, std::size_t i1) {
-    thread_local Scratch scr;  // per thread, kept: nothing is allocated once warm
+    thread_local std::vector<std::uint32_t> pj;  // per thread, kept: nothing is allocated once warm
     for (std::size_t i = i0; i < i1; ++i)
-        sp.single_pairs ? particle<Level, true>(P, sp, ws, L, i, scr)
-                        : particle<Level, false>(P, sp, ws, L, i, scr);
+        sp.single_pairs ? particle<Level, true>(P, sp, ws, L, i, pj)
+                        : particle<Level, false>(P, sp, ws, L, i, pj);
 }
 
 void block_baseline(const Particles& P, const SphParams& sp, const PassWorkspace& ws, MatField& L,
@@ -181,15 +156,13 @@ void block_baseline(const Particles& P, const SphParams& sp, const PassWorkspace
 
 void gradient_on_last_pairs(const Particles& P, const SphParams& sp, PassWorkspace& ws, MatField& L, Isa isa,
                             RecordTwins twin) {
-#pragma omp parallel for schedule(static)
-    for (std::size_t j = 0; j < P.size(); ++j) {  // the records' velocities: those of P, ghosts' included
-        ForceNode& r = ws.records.force_mut(j);
-        r.vx = P.v.x[j], r.vy = P.v.y[j], r.vz = P.v.z[j];
-    }
-    for (const auto& [rec, j] : twin) {
+    auto take_velocity = [&](std::size_t rec, std::size_t j) {
         ForceNode& r = ws.records.force_mut(rec);
         r.vx = P.v.x[j], r.vy = P.v.y[j], r.vz = P.v.z[j];
-    }
+    };
+#pragma omp parallel for schedule(static)
+    for (std::size_t j = 0; j < P.size(); ++j) take_velocity(j, j);  // those of P, ghosts' included
+    for (const auto& [rec, j] : twin) take_velocity(rec, j);
     const std::size_t n = P.n_real;
 #pragma omp parallel
     {
