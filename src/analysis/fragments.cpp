@@ -29,9 +29,13 @@ struct UnionFind {
 }  // namespace
 
 FragmentCatalog find_fragments(const Particles& P, double d_link) {
-    const std::size_t n = P.n_real;
+    return find_fragments(P.r, P.v, P.mass, P.n_real, d_link);
+}
+
+FragmentCatalog find_fragments(const VecField& pos, const VecField& vel, const Field& mass, std::size_t n,
+                               double d_link) {
     FragmentCatalog cat;
-    std::span<const double> x(P.r.x.data(), n), y(P.r.y.data(), n), z(P.r.z.data(), n);
+    std::span<const double> x(pos.x.data(), n), y(pos.y.data(), n), z(pos.z.data(), n);
     CellGrid grid;
     grid.build(x, y, z, d_link);
     UnionFind uf(n);
@@ -58,11 +62,11 @@ FragmentCatalog find_fragments(const Particles& P, double d_link) {
             frags.back().first = r;
         }
         Fragment& f = frags[root_id[r]];
-        const double m = P.mass[i];
+        const double m = mass[i];
         f.mass += m;
         ++f.particles;
-        f.com += m * P.r.get(i);
-        f.velocity += m * P.v.get(i);
+        f.com += m * pos.get(i);
+        f.velocity += m * vel.get(i);
         cat.label[i] = root_id[r];
         cat.total_mass += m;
     }

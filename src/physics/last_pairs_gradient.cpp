@@ -154,15 +154,13 @@ void block_baseline(const Particles& P, const SphParams& sp, const PassWorkspace
 
 }  // namespace
 
-void gradient_on_last_pairs(const Particles& P, const SphParams& sp, PassWorkspace& ws, MatField& L, Isa isa,
-                            RecordTwins twin) {
-    auto take_velocity = [&](std::size_t rec, std::size_t j) {
-        ForceNode& r = ws.records.force_mut(rec);
-        r.vx = P.v.x[j], r.vy = P.v.y[j], r.vz = P.v.z[j];
-    };
+void gradient_on_last_pairs(const Particles& P, const SphParams& sp, PassWorkspace& ws, MatField& L,
+                            Isa isa) {
 #pragma omp parallel for schedule(static)
-    for (std::size_t j = 0; j < P.size(); ++j) take_velocity(j, j);  // those of P, ghosts' included
-    for (const auto& [rec, j] : twin) take_velocity(rec, j);
+    for (std::size_t j = 0; j < P.size(); ++j) {  // the velocities of P, ghosts' included
+        ForceNode& r = ws.records.force_mut(j);
+        r.vx = P.v.x[j], r.vy = P.v.y[j], r.vz = P.v.z[j];
+    }
     const std::size_t n = P.n_real;
 #pragma omp parallel
     {
@@ -181,9 +179,8 @@ void gradient_on_last_pairs(const Particles& P, const SphParams& sp, PassWorkspa
     (void)isa;
 }
 
-void gradient_on_last_pairs(const Particles& P, const SphParams& sp, PassWorkspace& ws, MatField& L,
-                            RecordTwins twin) {
-    gradient_on_last_pairs(P, sp, ws, L, best_isa(), twin);
+void gradient_on_last_pairs(const Particles& P, const SphParams& sp, PassWorkspace& ws, MatField& L) {
+    gradient_on_last_pairs(P, sp, ws, L, best_isa());
 }
 
 }  // namespace fragsph

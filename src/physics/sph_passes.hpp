@@ -18,9 +18,6 @@
 #pragma once
 
 #include <array>
-#include <cstdint>
-#include <span>
-#include <utility>
 #include <vector>
 
 #include "core/isa.hpp"
@@ -59,14 +56,10 @@ void force_pass(Particles& P, const SphParams& sp, PassWorkspace& ws, Field& mu_
 /// (their positions and volumes, the geometry of its forces), with the velocities of P (reals and ghosts),
 /// written into the records first: L_i = sum_j V_j (v_j - v_i) (x) grad_i W_ij C_i^T as pass 1 forms it,
 /// the same operations in the same order, so with the velocities pass 1 had it is pass 1's L to the bit.
-/// No support test and no kernel: the stored factors. The lists and pairs must be those of the last passes.
-/// twin: (record, particle) pairs whose record takes that particle's velocity instead of its own (a real
-/// reflected since pass 2 and its ghosts: the point at each record's place is now its twin). The overload
-/// with isa runs a given level (every level gives the same bits).
-using RecordTwins = std::span<const std::pair<std::uint32_t, std::uint32_t>>;
-void gradient_on_last_pairs(const Particles& P, const SphParams& sp, PassWorkspace& ws, MatField& L,
-                            RecordTwins twin = {});
-void gradient_on_last_pairs(const Particles& P, const SphParams& sp, PassWorkspace& ws, MatField& L, Isa isa,
-                            RecordTwins twin = {});
+/// No support test and no kernel: the stored factors. The lists and pairs must be those of the last passes,
+/// and the points at the records' places those of pass 2 (no reflection since). The overload with isa runs
+/// a given level (every level gives the same bits).
+void gradient_on_last_pairs(const Particles& P, const SphParams& sp, PassWorkspace& ws, MatField& L);
+void gradient_on_last_pairs(const Particles& P, const SphParams& sp, PassWorkspace& ws, MatField& L, Isa isa);
 
 }  // namespace fragsph

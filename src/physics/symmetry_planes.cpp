@@ -3,7 +3,6 @@
 #include "physics/symmetry_planes.hpp"
 
 #include <algorithm>
-#include <array>
 #include <cmath>
 #include <cstdint>
 
@@ -183,37 +182,33 @@ std::size_t reflect_crossed(Particles& P, const std::vector<SymmetryPlane>& plan
     return count;
 }
 
-bool record_twins(const Particles& P, std::span<const std::pair<std::uint32_t, unsigned>> crossed,
-                  std::vector<std::pair<std::uint32_t, std::uint32_t>>& twins) {
-    constexpr std::uint32_t none = UINT32_MAX;
-    // family[c][F]: the member of reflected real c mirrored on the axes F (F = 0: the real itself).
-    std::vector<std::array<std::uint32_t, 8>> family(crossed.size());
-    for (std::size_t c = 0; c < crossed.size(); ++c) family[c].fill(none), family[c][0] = crossed[c].first;
-    const std::size_t n = P.n_real;
-    for (std::size_t g = n; g < P.size(); ++g) {
-        const std::uint32_t src = P.ghost_src[g - n];
-        const auto it = std::lower_bound(crossed.begin(), crossed.end(), src,
-                                         [](const auto& e, std::uint32_t i) { return e.first < i; });
-        if (it == crossed.end() || it->first != src) continue;
-        std::uint32_t& slot =
-            family[static_cast<std::size_t>(it - crossed.begin())][P.ghost_flip[g - n] & 7u];
-        if (slot != none) return false;  // two images on one set of axes: no single twin
-        slot = static_cast<std::uint32_t>(g);
-    }
-    twins.clear();
-    for (std::size_t c = 0; c < crossed.size(); ++c)
-        for (unsigned F = 0; F < 8; ++F) {
-            if (family[c][F] == none) continue;
-            const std::uint32_t twin = family[c][F ^ crossed[c].second];
-            if (twin == none) return false;
-            twins.emplace_back(family[c][F], twin);
-        }
-    return true;
+void mirror_tensor(MatField& X, std::size_t i, unsigned bits) {
+    if (X.c[0].size() <= i) return;
+    for (int c = 0; c < 9; ++c) X.c[c][i] *= mirror_sign(bits, c / 3, c % 3);
 }
 
-void mirror_tensor(MatField& X, std::size_t i, unsigned bits) {
-    if (X.c[0].empty()) return;
-    for (int c = 0; c < 9; ++c) X.c[c][i] *= mirror_sign(bits, c / 3, c % 3);
+void mirror_tensor(SymField& X, std::size_t i, unsigned bits) {
+    if (X.c[0].size() <= i) return;
+    for (int c = 0; c < 6; ++c) X.c[c][i] *= mirror_sign(bits, kSym6Row[c], kSym6Col[c]);
+}
+
+void mirror_vector(VecField& X, std::size_t i, unsigned bits) {
+    if (X.x.size() <= i) return;
+    for (int a = 0; a < 3; ++a) X.axis(a)[i] *= flip_sign(bits, a);
+}
+
+double crossing_depth(const Particles& P, const std::vector<SymmetryPlane>& planes,
+                      const std::vector<int>& sides) {
+    double depth = 0.0;
+    const std::size_t n = P.n_real;
+    for (std::size_t q = 0; q < planes.size(); ++q) {
+        if (sides[q] == 0) continue;
+        const double* x = P.r.axis(planes[q].axis).data();
+        const double position = planes[q].position, side = sides[q];
+#pragma omp parallel for reduction(max : depth) schedule(static)
+        for (std::size_t i = 0; i < n; ++i) depth = std::max(depth, side * (position - x[i]));
+    }
+    return depth;
 }
 
 }  // namespace fragsph

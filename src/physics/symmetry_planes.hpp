@@ -11,7 +11,6 @@
  *  has let go, no pair joins it to a ghost across a contact plane, nor its ghosts to anyone. */
 #pragma once
 
-#include <span>
 #include <utility>
 #include <vector>
 
@@ -59,16 +58,16 @@ std::size_t reflect_crossed(Particles& P, const std::vector<SymmetryPlane>& plan
                             const std::vector<int>& sides,
                             std::vector<std::pair<std::uint32_t, unsigned>>* crossed = nullptr);
 
-/// The records of the last pass 2 after reflect_crossed moved the reals `crossed` (its list): each member of
-/// a reflected real's family (the real and its ghosts, as built) is at the mirror of its record's place, so
-/// the member now at a record's place is its twin, mirrored on the crossed axes. Writes (record, twin) for
-/// every member into twins; false (twins unusable) where a twin is missing (no ghost on those axes).
-bool record_twins(const Particles& P, std::span<const std::pair<std::uint32_t, unsigned>> crossed,
-                  std::vector<std::pair<std::uint32_t, std::uint32_t>>& twins);
-
 /// M X M of real i's tensor X, M = diag of the flip signs of bits: exact, and its own inverse (nothing where
-/// X is empty, as C is without the correction).
+/// X does not hold i, as C without the correction).
 void mirror_tensor(MatField& X, std::size_t i, unsigned bits);
+void mirror_tensor(SymField& X, std::size_t i, unsigned bits);
+/// M x of real i's vector x (nothing where X does not hold i).
+void mirror_vector(VecField& X, std::size_t i, unsigned bits);
+
+/// How far the deepest real stands beyond a plane on the far side from the body [m]; 0 if none does.
+double crossing_depth(const Particles& P, const std::vector<SymmetryPlane>& planes,
+                      const std::vector<int>& sides);
 
 /// Sign of a component in axis a of the reflection encoded by flip bits.
 inline double flip_sign(unsigned flip, int a) {

@@ -11,17 +11,11 @@
  *  Energy: the kinetic energy changes by dt/2 v^{n+1/2} . (F^n + F^{n+1}) (and a telescoping term), so each
  *  force's stress power is taken on v^{n+1/2} with its own geometry, stress and volumes; the viscous force
  *  a^{n+1} kicks about v^{n+1}, which v* is to O(dt^2). Where the last step's pairs are not at hand (the
- *  first step after a resume or a checkpoint), L_a = L_b. A real reflected across a plane at the end of
- *  the last step (finish_step) is its twin now, at the mirror of its record's place: the light pass gives
- *  each record of its family (the real and its ghosts) the velocity of the member at that place now, forms
- *  the real's L in the records' frame (C mirrored back) and mirrors it into the real's. */
-#include <cstdint>
-#include <utility>
-#include <vector>
-
+ *  first step after a resume or a checkpoint), L_a = L_b. Reals that crossed a plane are reflected only
+ *  by a list build (before pass 1, after the pass on the last pairs, L_a mirrored with them), so the records
+ *  of the last pass 2 are always those of the points now at their places. */
 #include "physics/constitutive.hpp"
 #include "physics/sph_passes.hpp"
-#include "physics/symmetry_planes.hpp"
 #include "solver/propagator.hpp"
 
 namespace fragsph {
@@ -38,8 +32,7 @@ double stress_power(const Particles& P, const MatField& L, std::size_t i) {
 void Propagator::step_central() {
     const double dt = dt_;
     const std::size_t n = P_.n_real;
-    std::vector<std::pair<std::uint32_t, std::uint32_t>> twins;  // empty unless reals were reflected
-    const bool last_pairs = last_pairs_ && (crossed_.empty() || record_twins(P_, crossed_, twins));
+    const bool last_pairs = last_pairs_;
     if (L_start_.c[0].size() != n) L_start_.resize(n);
     de0_.resize(n);  // half the step-start power, then its difference with the new one
     {
@@ -54,11 +47,8 @@ void Propagator::step_central() {
     }
     if (last_pairs) {
         auto s = timers_.scope(Phase::GradientPass);
-        update_ghosts(P_);                                                       // their v^{n+1/2}
-        for (const auto& [i, bits] : crossed_) mirror_tensor(P_.corr, i, bits);  // C in the records' frame
-        gradient_on_last_pairs(P_, cfg_.sph, ws_, L_start_, twins);
-        for (const auto& [i, bits] : crossed_)
-            mirror_tensor(P_.corr, i, bits), mirror_tensor(L_start_, i, bits);
+        update_ghosts(P_);  // their v^{n+1/2}
+        gradient_on_last_pairs(P_, cfg_.sph, ws_, L_start_);
     }
     {
         auto s = timers_.scope(Phase::Integrate);

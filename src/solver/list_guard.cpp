@@ -137,16 +137,18 @@ void ListGuard::reset(const Particles& P, const std::vector<SymmetryPlane>& plan
     mx_.resize(nc), my_.resize(nc), mz_.resize(nc), spread_.resize(nc);
 }
 
-bool ListGuard::stale(const Particles& P, const std::vector<SymmetryPlane>& planes, double support) const {
+bool ListGuard::stale(const Particles& P, const std::vector<SymmetryPlane>& planes, double support,
+                      double beyond) const {
     const std::size_t n = P.n_real, nc = mx_.size();
     if (x0_.size() != n) return true;
     bool missing_ghost = false;
     if (!planes.empty()) {
+        const double near = support + beyond;
 #pragma omp parallel for reduction(|| : missing_ghost) schedule(static)
         for (std::size_t i = 0; i < n; ++i)
             for (std::size_t q = 0; q < planes.size(); ++q)
                 if (!((plane_mask_[i] >> q) & 1u) &&
-                    std::abs(P.r.axis(planes[q].axis)[i] - planes[q].position) < support)
+                    std::abs(P.r.axis(planes[q].axis)[i] - planes[q].position) < near)
                     missing_ghost = true;
     }
     if (missing_ghost) return true;

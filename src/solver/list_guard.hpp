@@ -46,8 +46,11 @@ public:
     void use_radii(std::span<const double> own);
 
     /// True once some pair may have come within `support` without being listed; with radii of the reals'
-    /// own, within h_i + h_j (P.h), where `support` is twice the largest h now.
-    bool stale(const Particles& P, const std::vector<SymmetryPlane>& planes, double support) const;
+    /// own, within h_i + h_j (P.h), where `support` is twice the largest h now. beyond: the depth of the
+    /// deepest real past a plane (crossing_depth), whose support reaches that much further into the image,
+    /// so every real within support + beyond of a plane needs a ghost.
+    bool stale(const Particles& P, const std::vector<SymmetryPlane>& planes, double support,
+               double beyond = 0.0) const;
 
     std::size_t heap_bytes() const;
 

@@ -39,7 +39,9 @@ Propagator::Propagator(PropagatorConfig cfg, Particles initial)
     if (cfg_.sph.variable_h) P_.h.assign(P_.n_real, cfg_.sph.kernel.h), P_.dh.assign(P_.n_real, 0.0);
     fit_fields();
     sides_ = body_sides(P_, cfg_.planes);
+    reflect_at_build_ = false;
     evaluate();
+    reflect_at_build_ = true;
     if (auto h = check_health(P_)) throw NonFiniteError(0, 0.0, *h);
 }
 
@@ -57,7 +59,35 @@ void Propagator::fit_fields() {
 }
 
 bool Propagator::lists_stale() const {
-    return !built_ || guard_.stale(P_, cfg_.planes, support());
+    if (!built_) return true;
+    // A real past a plane reaches that much further into the image: the guard's ghost test widens by it.
+    const double beyond = cfg_.planes.empty() ? 0.0 : crossing_depth(P_, cfg_.planes, sides_);
+    return guard_.stale(P_, cfg_.planes, support(), beyond);
+}
+
+void Propagator::reflect_crossed_reals() {
+    if (cfg_.planes.empty()) return;
+    const std::size_t k = reflect_crossed(P_, cfg_.planes, sides_, &crossed_);
+    if (k == 0) return;
+    reflections_ += static_cast<long>(k);
+    for (const auto& [i, bits] : crossed_) {  // the step-start copies (empty ones are skipped)
+        mirror_vector(v0_, i, bits), mirror_vector(a0_, i, bits);
+        mirror_tensor(S0_, i, bits), mirror_tensor(dS0_, i, bits), mirror_tensor(L_start_, i, bits);
+    }
+    built_ = false, last_pairs_ = false;  // new neighbours and ghosts; the records are not theirs
+}
+
+void Propagator::folded_reals(VecField& r, VecField& v) const {
+    const std::size_t n = P_.n_real;
+    copy_real(r, P_.r, n), copy_real(v, P_.v, n);
+    for (std::size_t q = 0; q < cfg_.planes.size(); ++q) {
+        if (sides_[q] == 0) continue;
+        const int a = cfg_.planes[q].axis;
+        const double position = cfg_.planes[q].position;
+        Field &x = r.axis(a), &u = v.axis(a);
+        for (std::size_t i = 0; i < n; ++i)  // reflect_crossed's test and arithmetic
+            if (sides_[q] * (x[i] - position) < 0.0) x[i] = 2.0 * position - x[i], u[i] = -u[i];
+    }
 }
 
 double Propagator::support() const {
@@ -75,6 +105,7 @@ void Propagator::bound_h(std::size_t i) {
 }
 
 void Propagator::rebuild_lists() {
+    if (reflect_at_build_) reflect_crossed_reals();
     const double reach = ghost_reach();
     {
         auto s = timers_.scope(Phase::Ghosts);
@@ -292,13 +323,6 @@ void Propagator::finish_step(double dt) {
         for (std::size_t i = 0; i < n; ++i)
             P_.p[i] = particle_pressure(cfg_.material, P_.rho[i], P_.e[i], P_.failed[i] != 0);
         if (auto h = check_health(P_)) throw NonFiniteError(steps_, t_, *h);
-    }
-    {
-        auto s = timers_.scope(Phase::Ghosts);
-        if (const std::size_t k = reflect_crossed(P_, cfg_.planes, sides_, &crossed_); k > 0) {
-            reflections_ += static_cast<long>(k);
-            built_ = false;  // the reflected reals have new neighbours and ghosts
-        }
     }
     if (cfg_.sph.contact) update_plane_contact(P_, cfg_.planes, ghost_reach(), cfg_.sph.dp);
 }

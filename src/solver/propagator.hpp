@@ -5,8 +5,9 @@
  *               force pass -> time step
  *  step():      predict (x by velocity Verlet; v, rho, e, S by Euler, S returned to the yield surface) ->
  *               evaluate at the predicted state -> correct (trapezoidal v, rho, e, S; radial return with
- *               plastic strain update) -> fracture -> health check -> reals that crossed a symmetry plane
- *               reflected back as their twins.
+ *               plastic strain update) -> fracture -> health check.
+ *  A real that crosses a symmetry plane stands for its twin across it until the next list build, which
+ *  first reflects it back as that twin (reflect_crossed_reals).
  *  One neighbour search and two passes per step. Positions follow velocity Verlet, so with forces of zero
  *  net torque the angular momentum is conserved to round-off.
  *
@@ -78,6 +79,15 @@ public:
     /// Advances one step of dt(); throws NonFiniteError if the state goes non-finite.
     void step();
 
+    /// Moves every real past a symmetry plane back to the body's side as its twin (reflect_crossed), with
+    /// its step-start copies, so that the state is the same body pair; the lists are built again at the
+    /// next step. Exact at any point of a step. Each list build does it first (so a crossed real stands
+    /// for its twin only while the lists hold), and the run loop at the end of a run.
+    void reflect_crossed_reals();
+    /// The reals' positions and velocities with each real past a plane taken as its twin, as
+    /// reflect_crossed_reals would leave them, without changing the state: what the census sees.
+    void folded_reals(VecField& r, VecField& v) const;
+
     double time() const { return t_; }
     double dt() const { return dt_; }
     long steps() const { return steps_; }
@@ -93,7 +103,7 @@ public:
     const PropagatorConfig& config() const { return cfg_; }
     const Timers& timers() const { return timers_; }
     long list_rebuilds() const { return rebuilds_; }
-    /// Reals moved back across a symmetry plane so far (physics/symmetry_planes.hpp, reflect_crossed).
+    /// Reals moved back across a symmetry plane so far (reflect_crossed_reals).
     long plane_reflections() const { return reflections_; }
     MemoryUse memory_use() const;
 
@@ -131,10 +141,12 @@ private:
     PassWorkspace ws_;
     ListGuard guard_;  // decides when the lists must be rebuilt
     bool built_ = false;
-    // The last pass 2's pairs and records stand for the central step's pass on them: no resume or
-    // checkpoint since, only reflections, whose reals crossed_ lists (with their axes' bits).
+    // The initial evaluation takes the state as given (a crossed real as its twin); steps reflect at builds.
+    bool reflect_at_build_ = true;
+    // The last pass 2's pairs and records stand for the central step's pass on them: no resume,
+    // checkpoint or reflection since (a list build reflects before its pass 1, so pass 2 comes after).
     bool last_pairs_ = false;
-    std::vector<std::pair<std::uint32_t, unsigned>> crossed_;
+    std::vector<std::pair<std::uint32_t, unsigned>> crossed_;  // the last reflection's reals and axes
     long rebuilds_ = 0, reflections_ = 0;
     std::vector<int> sides_;  // the body's side of each plane
     Timers timers_;

@@ -15,6 +15,15 @@ bool same_census(const Census& a, const Census& b) {
     return a.n_fragments == b.n_fragments && a.largest_particles == b.largest_particles;
 }
 
+/// The fragments of the reals with each real past a plane taken as its twin (Propagator::folded_reals): the
+/// census of the state whether or not the lists have reflected it yet.
+FragmentCatalog catalog_of(const Propagator& prop, double d_link) {
+    VecField r, v;
+    prop.folded_reals(r, v);
+    const Particles& P = prop.particles();
+    return find_fragments(r, v, P.mass, P.n_real, d_link);
+}
+
 }  // namespace
 
 bool census_within_tol(const Census& ref, const Census& c, double tol, double one_particle) {
@@ -41,7 +50,7 @@ RunResult run_from(const RunConfig& cfg, Propagator& prop, LoopState ls, Fragmen
     const StopSpec& st = cfg.stop;
     const double t_stop = st.automatic ? st.t_max : st.t_end;
     auto take_census = [&](double t) {
-        FragmentCatalog c = find_fragments(prop.particles(), d_link);
+        FragmentCatalog c = catalog_of(prop, d_link);
         CensusRow row{t, census_of(c)};
         ls.history.push_back(row);
         obs.on_census(row);
@@ -102,7 +111,7 @@ RunResult run_from(const RunConfig& cfg, Propagator& prop, LoopState ls, Fragmen
             break;
         }
         if (t >= ls.next_snap) {
-            snapshot(find_fragments(prop.particles(), d_link).label);
+            snapshot(catalog_of(prop, d_link).label);
             ls.last_snap = t;
             ls.next_snap += cfg.vtu_every * std::ceil((t - ls.next_snap) / cfg.vtu_every + 1e-12);
         }
@@ -120,6 +129,7 @@ RunResult run_from(const RunConfig& cfg, Propagator& prop, LoopState ls, Fragmen
             obs.on_progress(prop, ls.history.back().census.n_fragments, eta);
         }
     }
+    prop.reflect_crossed_reals();  // the final state with every real on the body's side (the census's view)
     if (ls.history.back().t != prop.time()) cat = take_census(prop.time());
     res.history = std::move(ls.history);
     if (cfg.vtu_every > 0.0 && ls.last_snap < prop.time())
@@ -162,7 +172,7 @@ RunResult run_impact(const RunConfig& cfg, Particles initial, RunObserver& obs) 
     Propagator prop(cfg.prop, std::move(initial));
     LoopState ls;
     ls.energy_initial = prop.kinetic_energy() + prop.internal_energy();
-    FragmentCatalog cat = find_fragments(prop.particles(), cfg.link * cfg.body.lattice);
+    FragmentCatalog cat = catalog_of(prop, cfg.link * cfg.body.lattice);
     ls.history.push_back({0.0, census_of(cat)});
     obs.on_census(ls.history.back());
     ls.total_mass = cat.total_mass;
@@ -184,7 +194,7 @@ RunResult run_impact(const RunConfig& cfg, Particles initial, RunObserver& obs) 
 RunResult resume_impact(const RunConfig& cfg, Checkpoint cp, RunObserver& obs) {
     Propagator prop(cfg.prop, std::move(cp.reals), cp.clock);
     // The catalog of the state as it is (the census at this time, if any, is already in the history).
-    FragmentCatalog cat = find_fragments(prop.particles(), cfg.link * cfg.body.lattice);
+    FragmentCatalog cat = catalog_of(prop, cfg.link * cfg.body.lattice);
     return run_from(cfg, prop, std::move(cp.loop), std::move(cat), obs);
 }
 

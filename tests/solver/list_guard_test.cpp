@@ -41,13 +41,14 @@ void build(Particles& P, const std::vector<SymmetryPlane>& planes, Built& b) {
 }
 
 /// Number of real-real and real-ghost pairs within the support that the lists miss, counting also the
-/// ghosts a fresh build within `support` would create. With `own_h` a pair's support is h_i + h_j (a ghost
-/// has its source's h), else `support`.
+/// ghosts a fresh build within `support` + `beyond` would create (beyond: the depth of the deepest real past
+/// a plane, whose support reaches that far into the image). With `own_h` a pair's support is h_i + h_j (a
+/// ghost has its source's h), else `support`.
 std::size_t missed_pairs(const Particles& P, const std::vector<SymmetryPlane>& planes, const NeighborList& nl,
-                         double support = kSupport, bool own_h = false) {
+                         double support = kSupport, bool own_h = false, double beyond = 0.0) {
     Particles fresh = P;
     fresh.resize(fresh.n_real);
-    build_ghosts(fresh, planes, support);
+    build_ghosts(fresh, planes, support + beyond);
     auto h_of = [&](std::size_t p) {
         return p < fresh.n_real ? P.h[p] : P.h[fresh.ghost_src[p - fresh.n_real]];
     };
@@ -70,12 +71,14 @@ std::size_t missed_pairs(const Particles& P, const std::vector<SymmetryPlane>& p
 
 namespace {
 /// 60 random deformations of a 700-particle cloud over a plane; with `far`, every seventh particle is moved
-/// 500 units away first (a far fragment), so the guard indexes its cells by hash instead of a dense box.
-void check_never_misses(bool far) {
+/// 500 units away first (a far fragment), so the guard indexes its cells by hash instead of a dense box;
+/// with `cross`, particles may cross the plane (to 0.75 of the skin), as they do between the list builds
+/// that reflect them, and the guard is given the depth of the deepest.
+void check_never_misses(bool far, bool cross = false) {
     const std::vector<SymmetryPlane> planes{{2, 0.0}};
     std::mt19937_64 rng(11);
     std::normal_distribution<double> g(0.0, 1.0);
-    int kept = 0, stale = 0;
+    int kept = 0, stale = 0, crossed = 0;
     for (int trial = 0; trial < 60; ++trial) {
         Particles P = cloud(700, 100 + trial);
         if (far)
@@ -90,16 +93,21 @@ void check_never_misses(bool far) {
             r.x() += amp * (shear * r.z() + noise * g(rng));
             r.y() += amp * noise * g(rng);
             r.z() -= amp * (squeeze * r.z() + noise * g(rng));
-            r.z() = std::max(r.z(), 1e-3);
+            r.z() = std::max(r.z(), cross ? -0.75 * (kReach - kSupport) : 1e-3);
             P.r.set(i, r);
         }
         update_ghosts(P);
-        if (b.guard.stale(P, planes, kSupport)) {
+        const double beyond = crossing_depth(P, planes, {1});
+        crossed += beyond > 0.0;
+        if (b.guard.stale(P, planes, kSupport, beyond)) {
             ++stale;
         } else {
             ++kept;
-            EXPECT_EQ(missed_pairs(P, planes, b.nl), 0u) << "trial " << trial;
+            EXPECT_EQ(missed_pairs(P, planes, b.nl, kSupport, false, beyond), 0u) << "trial " << trial;
         }
+    }
+    if (cross) {
+        EXPECT_GT(crossed, 10);
     }
     // Both outcomes occur, so the brute-force check above is exercised and the guard is not trivial.
     EXPECT_GT(kept, 5);
@@ -114,6 +122,11 @@ TEST(ListGuard, NeverKeepsListsThatMissAPair) {
 // The same with a far fragment: the cells' box is then too large for the dense index.
 TEST(ListGuard, NeverKeepsListsThatMissAPairWithAFarFragment) {
     check_never_misses(true);
+}
+
+// The same with particles past the plane: each stands for its twin until the next build reflects it.
+TEST(ListGuard, NeverKeepsListsThatMissAPairWithCrossedParticles) {
+    check_never_misses(false, true);
 }
 
 TEST(ListGuard, RigidTranslationKeepsTheLists) {
@@ -134,6 +147,22 @@ TEST(ListGuard, ParticleNearingAPlaneWithoutAGhostIsStale) {
     EXPECT_FALSE(b.guard.stale(P, planes, kSupport));
     P.r.z[7] = 0.15;  // one particle now within the support of the plane: it needs a ghost
     EXPECT_TRUE(b.guard.stale(P, planes, kSupport));
+}
+
+// A particle past the plane by d reaches d further into the image, so a particle within support + d of the
+// plane needs a ghost, one beyond the support no less.
+TEST(ListGuard, ParticleNearingAPlaneWithoutAGhostIsStaleAsFarAsACrossedOneReaches) {
+    const std::vector<SymmetryPlane> planes{{2, 0.0}};
+    Particles P = cloud(300, 5);
+    for (std::size_t i = 0; i < P.n_real; ++i) P.r.z[i] += 0.5;
+    P.r.z[7] = kReach + 0.005;  // just beyond the reach at the build: no ghost
+    Built b;
+    build(P, planes, b);
+    ASSERT_EQ(P.n_ghost(), 0u);
+    P.r.z[7] = kSupport + 0.015;  // moved 0.01: beyond the support, within it of the image of a crossed one
+    EXPECT_FALSE(b.guard.stale(P, planes, kSupport));
+    EXPECT_FALSE(b.guard.stale(P, planes, kSupport, 0.01));
+    EXPECT_TRUE(b.guard.stale(P, planes, kSupport, 0.02));
 }
 
 // Two particles in neighbouring cells, 0.23 apart at the build (beyond the reach, so not listed), then
