@@ -26,8 +26,8 @@ struct FragmentCatalog {
 
 /// Clusters the real particles of P with link length d_link [m]. Serial and deterministic.
 FragmentCatalog find_fragments(const Particles& P, double d_link);
-/// The same for the first n points of positions r, velocities v and masses.
-FragmentCatalog find_fragments(const VecField& r, const VecField& v, const Field& mass, std::size_t n,
+/// The same for the first n points of positions pos, velocities vel and masses.
+FragmentCatalog find_fragments(const VecField& pos, const VecField& vel, const Field& mass, std::size_t n,
                                double d_link);
 
 /// Census numbers of a catalog.

@@ -132,25 +132,23 @@ std::vector<int> body_sides(const Particles& P, const std::vector<SymmetryPlane>
 }
 
 namespace {
-/// Reflects real i across the plane {r_a = position}.
-void reflect(Particles& P, std::size_t i, int a, double position) {
-    Field& x = P.r.axis(a);
-    x[i] = 2.0 * position - x[i];
-    auto negate = [&](VecField& f) {
-        if (f.x.size() > i) f.axis(a)[i] *= -1.0;  // the hourglass acceleration is empty when off
-    };
-    negate(P.v), negate(P.acc), negate(P.hourglass_acc);
-    const unsigned flip = 1u << a;
-    for (int c = 0; c < 6; ++c) {
-        const double sign = mirror_sign(flip, kSym6Row[c], kSym6Col[c]);
-        P.S.c[c][i] *= sign;
-        P.dS.c[c][i] *= sign;
+/// Calls f(i, q) for each of the first n points past plane q (on the far side from the body), plane by plane,
+/// reading the coordinate from r as f leaves it: a point past two planes is met at both.
+template <class F>
+void each_crossed(const VecField& r, std::size_t n, const std::vector<SymmetryPlane>& planes,
+                  const std::vector<int>& sides, F&& f) {
+    for (std::size_t q = 0; q < planes.size(); ++q) {
+        if (sides[q] == 0) continue;
+        const Field& x = r.axis(planes[q].axis);
+        // Serial: the scan is one compare per real, and a few reals cross in a step.
+        for (std::size_t i = 0; i < n; ++i)
+            if (sides[q] * (x[i] - planes[q].position) < 0.0) f(i, q);
     }
-    for (int c = 0; c < 9; ++c) {
-        const double sign = mirror_sign(flip, c / 3, c % 3);
-        if (!P.corr.c[c].empty()) P.corr.c[c][i] *= sign;
-        P.L.c[c][i] *= sign;
-    }
+}
+
+/// The coordinate of the mirror of x across the plane at position.
+double mirrored(double x, double position) {
+    return 2.0 * position - x;
 }
 }  // namespace
 
@@ -159,16 +157,17 @@ std::size_t reflect_crossed(Particles& P, const std::vector<SymmetryPlane>& plan
                             std::vector<std::pair<std::uint32_t, unsigned>>* crossed) {
     std::size_t count = 0;
     if (crossed) crossed->clear();
-    for (std::size_t q = 0; q < planes.size(); ++q) {
-        if (sides[q] == 0) continue;
-        const Field& x = P.r.axis(planes[q].axis);
-        // Serial: the scan is one compare per real, and a few reals cross in a step.
-        for (std::size_t i = 0; i < P.n_real; ++i)
-            if (sides[q] * (x[i] - planes[q].position) < 0.0) {
-                reflect(P, i, planes[q].axis, planes[q].position), ++count;
-                if (crossed) crossed->emplace_back(static_cast<std::uint32_t>(i), 1u << planes[q].axis);
-            }
-    }
+    each_crossed(P.r, P.n_real, planes, sides, [&](std::size_t i, std::size_t q) {
+        const int a = planes[q].axis;
+        const unsigned flip = 1u << a;
+        P.r.axis(a)[i] = mirrored(P.r.axis(a)[i], planes[q].position);
+        mirror_vector(P.v, i, flip), mirror_vector(P.acc, i, flip);
+        mirror_vector(P.hourglass_acc, i, flip);  // empty when the penalty is off
+        mirror_tensor(P.S, i, flip), mirror_tensor(P.dS, i, flip);
+        mirror_tensor(P.corr, i, flip), mirror_tensor(P.L, i, flip);
+        ++count;
+        if (crossed) crossed->emplace_back(static_cast<std::uint32_t>(i), flip);
+    });
     if (crossed && planes.size() > 1) {  // one entry a real, its axes' bits together
         std::sort(crossed->begin(), crossed->end());
         std::size_t m = 0;
@@ -180,6 +179,15 @@ std::size_t reflect_crossed(Particles& P, const std::vector<SymmetryPlane>& plan
         crossed->resize(m);
     }
     return count;
+}
+
+void fold_crossed(VecField& r, VecField& v, std::size_t n, const std::vector<SymmetryPlane>& planes,
+                  const std::vector<int>& sides) {
+    each_crossed(r, n, planes, sides, [&](std::size_t i, std::size_t q) {
+        const int a = planes[q].axis;
+        r.axis(a)[i] = mirrored(r.axis(a)[i], planes[q].position);
+        mirror_vector(v, i, 1u << a);
+    });
 }
 
 void mirror_tensor(MatField& X, std::size_t i, unsigned bits) {

@@ -58,6 +58,11 @@ std::size_t reflect_crossed(Particles& P, const std::vector<SymmetryPlane>& plan
                             const std::vector<int>& sides,
                             std::vector<std::pair<std::uint32_t, unsigned>>* crossed = nullptr);
 
+/// The positions r and velocities v of the first n reals as reflect_crossed would leave them, the same
+/// test and arithmetic, without the rest of the state (what the census reads).
+void fold_crossed(VecField& r, VecField& v, std::size_t n, const std::vector<SymmetryPlane>& planes,
+                  const std::vector<int>& sides);
+
 /// M X M of real i's tensor X, M = diag of the flip signs of bits: exact, and its own inverse (nothing where
 /// X does not hold i, as C without the correction).
 void mirror_tensor(MatField& X, std::size_t i, unsigned bits);

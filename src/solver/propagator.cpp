@@ -67,10 +67,11 @@ bool Propagator::lists_stale() const {
 
 void Propagator::reflect_crossed_reals() {
     if (cfg_.planes.empty()) return;
-    const std::size_t k = reflect_crossed(P_, cfg_.planes, sides_, &crossed_);
+    std::vector<std::pair<std::uint32_t, unsigned>> crossed;  // the reals reflected, with their axes
+    const std::size_t k = reflect_crossed(P_, cfg_.planes, sides_, &crossed);
     if (k == 0) return;
     reflections_ += static_cast<long>(k);
-    for (const auto& [i, bits] : crossed_) {  // the step-start copies (empty ones are skipped)
+    for (const auto& [i, bits] : crossed) {  // the step-start copies (empty ones are skipped)
         mirror_vector(v0_, i, bits), mirror_vector(a0_, i, bits);
         mirror_tensor(S0_, i, bits), mirror_tensor(dS0_, i, bits), mirror_tensor(L_start_, i, bits);
     }
@@ -80,14 +81,7 @@ void Propagator::reflect_crossed_reals() {
 void Propagator::folded_reals(VecField& r, VecField& v) const {
     const std::size_t n = P_.n_real;
     copy_real(r, P_.r, n), copy_real(v, P_.v, n);
-    for (std::size_t q = 0; q < cfg_.planes.size(); ++q) {
-        if (sides_[q] == 0) continue;
-        const int a = cfg_.planes[q].axis;
-        const double position = cfg_.planes[q].position;
-        Field &x = r.axis(a), &u = v.axis(a);
-        for (std::size_t i = 0; i < n; ++i)  // reflect_crossed's test and arithmetic
-            if (sides_[q] * (x[i] - position) < 0.0) x[i] = 2.0 * position - x[i], u[i] = -u[i];
-    }
+    fold_crossed(r, v, n, cfg_.planes, sides_);
 }
 
 double Propagator::support() const {

@@ -146,7 +146,6 @@ private:
     // The last pass 2's pairs and records stand for the central step's pass on them: no resume,
     // checkpoint or reflection since (a list build reflects before its pass 1, so pass 2 comes after).
     bool last_pairs_ = false;
-    std::vector<std::pair<std::uint32_t, unsigned>> crossed_;  // the last reflection's reals and axes
     long rebuilds_ = 0, reflections_ = 0;
     std::vector<int> sides_;  // the body's side of each plane
     Timers timers_;
