@@ -144,8 +144,9 @@ template <bool Contact, bool PairSupport>
     return k;
 }
 
-/// As avx512::pair_indices, eight list entries (one byte of keep bits) at a time, for the first
-/// (listed / 8) * 8; sets done to those handled.
+/// The pairs' neighbour indices from pass 1's keep bits (PairSpan::indices), eight list entries (one
+/// byte of keep bits) at a time, for the first (listed / 8) * 8: writes them to out (a whole group of 8
+/// past them; the caller's slack), sets done to the entries handled and returns how many.
 [[gnu::target("arch=x86-64-v3")]] inline std::uint32_t pair_indices(const std::uint64_t* keep,
                                                                     const std::uint32_t* list,
                                                                     std::uint32_t listed, std::uint32_t* out,

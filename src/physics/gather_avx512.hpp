@@ -10,7 +10,6 @@
 
 #include <bit>
 #include <cstdint>
-#include <cstring>
 
 #include "physics/pass_types.hpp"
 
@@ -142,25 +141,6 @@ template <bool Contact, bool PairSupport, bool Indices>
         k += static_cast<std::uint32_t>(std::popcount(static_cast<unsigned>(keep)));
     }
     done = t;
-    return k;
-}
-
-/// Pass 2's neighbour indices from pass 1's keep bits (PairSpan::indices), 16 list entries at a time:
-/// writes the pairs' indices to out (a whole group of 16 past them; the caller's slack) and returns how
-/// many.
-[[gnu::target("arch=x86-64-v4")]] inline std::uint32_t pair_indices(const std::uint64_t* keep,
-                                                                    const std::uint32_t* list,
-                                                                    std::uint32_t listed,
-                                                                    std::uint32_t* out) {
-    std::uint32_t k = 0;
-    for (std::uint32_t s = 0; s < listed; s += 16) {
-        const __mmask16 live = static_cast<__mmask16>(listed - s >= 16 ? 0xFFFFu : (1u << (listed - s)) - 1u);
-        std::uint16_t bits;  // bits s .. s + 15 (little-endian words); none beyond the list is set
-        std::memcpy(&bits, reinterpret_cast<const unsigned char*>(keep) + s / 8, sizeof bits);
-        const __m512i j = _mm512_maskz_loadu_epi32(live, list + s);
-        _mm512_storeu_si512(out + k, _mm512_maskz_compress_epi32(bits, j));
-        k += static_cast<std::uint32_t>(std::popcount(static_cast<unsigned>(bits)));
-    }
     return k;
 }
 

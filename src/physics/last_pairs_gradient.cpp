@@ -1,7 +1,7 @@
 /** @file
  *  @brief The velocity gradient on the pairs of the last passes (sph.integrator = "central"): no support
  *  test and no kernel, the stored factors and pass 2's records. Per particle: the pairs' indices unpacked
- *  from the keep bits as pass 2 unpacks them (a permutation table at AVX2, a compress at AVX-512), then the
+ *  from the keep bits as pass 2 unpacks them (a permutation table at AVX2 and AVX-512), then the
  *  9 sums in the 8 fixed lanes, each pair in the lane pass 1 summed it in and by pass 1's operations, so
  *  every level gives pass 1's bits: at AVX2 and AVX-512 the records transposed four at a time straight into
  *  register sums, and one scalar pair term (add_pair) for what that leaves and for the baseline. */

@@ -6,21 +6,19 @@
 #include <cstdint>
 
 #include "physics/gather_avx2.hpp"
-#include "physics/gather_avx512.hpp"
 #include "physics/pass_types.hpp"
 
 namespace fragsph {
 
 /// Writes the neighbour indices of span's pairs, in list order, to pj (room for span.n + 16); returns
-/// their number. At AVX-512 by a compress of sixteen entries, at AVX2 by a permutation table of eight;
-/// the scalar loop takes what the wide loop left. Inlined into the caller, whose level it must have.
+/// their number. At AVX2 and AVX-512 by a permutation table of eight entries: a 16-entry compress
+/// (vpcompressd) made pass 2 4-9 % slower on the AVX-512 host (docs/performance.md, tried table). The
+/// scalar loop takes what the wide loop left. Inlined into the caller, whose level it must have.
 template <int Level>
 [[gnu::always_inline]] inline std::uint32_t unpack_pair_indices(const PairSpan& span, std::uint32_t* pj) {
     std::uint32_t s = 0, k = 0;
 #if FRAGSPH_ISA_LEVELS
-    if constexpr (Level == 4)
-        k = avx512::pair_indices(span.keep, span.list, span.listed, pj), s = span.listed;
-    if constexpr (Level == 3) k = avx2::pair_indices(span.keep, span.list, span.listed, pj, s);
+    if constexpr (Level >= 3) k = avx2::pair_indices(span.keep, span.list, span.listed, pj, s);
 #endif
     for (; s < span.listed; ++s) {  // the list, or what the wide loop left of it
         pj[k] = span.list[s];
