@@ -12,8 +12,9 @@ namespace fragsph {
 
 /// Writes the neighbour indices of span's pairs, in list order, to pj (room for span.n + 16); returns
 /// their number. At AVX2 and AVX-512 by a permutation table of eight entries: a 16-entry compress
-/// (vpcompressd) made pass 2 4-9 % slower on the AVX-512 host (docs/performance.md, tried table). The
-/// scalar loop takes what the wide loop left. Inlined into the caller, whose level it must have.
+/// (vpcompressd) made pass 2 4-9 % slower on the AVX-512 host (docs/performance.md, "How the pair passes
+/// are made fast"). The scalar loop takes what the wide loop left. Inlined into the caller, whose level
+/// it must have.
 template <int Level>
 [[gnu::always_inline]] inline std::uint32_t unpack_pair_indices(const PairSpan& span, std::uint32_t* pj) {
     std::uint32_t s = 0, k = 0;
