@@ -207,30 +207,36 @@ void Propagator::predict(double dt, bool half_kick) {
     const std::size_t n = P_.n_real;
     const Material& mat = cfg_.material;
     const double G = mat.shear_modulus();
-    // One contiguous block per thread, the split of the pair passes and the constitutive update, so each
-    // core updates the particles whose lines it holds. Round-robin chunks of 256 (for the plastic returns,
-    // which crowd into the impact zone) were slower on two threads: the lines moved between the cores'
-    // caches every step (docs/performance.md). Each particle is independent: the split changes no result.
-#pragma omp parallel for schedule(static)
-    for (std::size_t i = 0; i < n; ++i) {
-        P_.r.x[i] += dt * v0_.x[i] + 0.5 * dt * dt * a0_.x[i];
-        P_.r.y[i] += dt * v0_.y[i] + 0.5 * dt * dt * a0_.y[i];
-        P_.r.z[i] += dt * v0_.z[i] + 0.5 * dt * dt * a0_.z[i];
-        P_.v.x[i] = v0_.x[i] + kv * a0_.x[i];
-        P_.v.y[i] = v0_.y[i] + kv * a0_.y[i];
-        P_.v.z[i] = v0_.z[i] + kv * a0_.z[i];
-        P_.rho[i] = rho0_[i] + dt * drho0_[i];
-        P_.e[i] = e0_[i] + dt * de0_[i];
-        if (!h0_.empty()) P_.h[i] = h0_[i] + dt * dh0_[i], bound_h(i);
-        if (P_.failed[i]) P_.rho[i] = std::max(P_.rho[i], mat.stress_free_density(P_.e[i]));
-        if (G > 0.0 && !P_.failed[i]) {
-            Sym6 trial;
-            for (int c = 0; c < 6; ++c) trial[c] = S0_.c[c][i] + dt * dS0_.c[c][i];
-            P_.S.set(i, radial_return(return_model(i), trial, epsp0_[i], power(i), G, dt,
-                                      mat.temperature(P_.e[i]), P_.eps_rate[i] * dt)
-                            .S);
+    // One contiguous block per thread, cut by the threads' last times (BalancedBlocks), so each core
+    // updates mostly the particles whose lines it holds. Round-robin chunks of 256 (for the plastic
+    // returns, which crowd into the impact zone) were slower on two threads: the lines moved between the
+    // cores' caches every step (docs/performance.md). Each particle is independent: the split changes no
+    // result.
+#pragma omp parallel
+    {
+        const double t0 = omp_get_wtime();
+        for (auto [i, i1] = predict_blocks_.block(n); i < i1; ++i) {
+            P_.r.x[i] += dt * v0_.x[i] + 0.5 * dt * dt * a0_.x[i];
+            P_.r.y[i] += dt * v0_.y[i] + 0.5 * dt * dt * a0_.y[i];
+            P_.r.z[i] += dt * v0_.z[i] + 0.5 * dt * dt * a0_.z[i];
+            P_.v.x[i] = v0_.x[i] + kv * a0_.x[i];
+            P_.v.y[i] = v0_.y[i] + kv * a0_.y[i];
+            P_.v.z[i] = v0_.z[i] + kv * a0_.z[i];
+            P_.rho[i] = rho0_[i] + dt * drho0_[i];
+            P_.e[i] = e0_[i] + dt * de0_[i];
+            if (!h0_.empty()) P_.h[i] = h0_[i] + dt * dh0_[i], bound_h(i);
+            if (P_.failed[i]) P_.rho[i] = std::max(P_.rho[i], mat.stress_free_density(P_.e[i]));
+            if (G > 0.0 && !P_.failed[i]) {
+                Sym6 trial;
+                for (int c = 0; c < 6; ++c) trial[c] = S0_.c[c][i] + dt * dS0_.c[c][i];
+                P_.S.set(i, radial_return(return_model(i), trial, epsp0_[i], power(i), G, dt,
+                                          mat.temperature(P_.e[i]), P_.eps_rate[i] * dt)
+                                .S);
+            }
         }
+        predict_blocks_.record(omp_get_wtime() - t0);
     }
+    predict_blocks_.rebalance();
 }
 
 void Propagator::correct(double dt, bool one_rate) {
@@ -246,28 +252,33 @@ void Propagator::correct(double dt, bool one_rate) {
     const Field& dh0 = one_rate ? P_.dh : dh0_;
     const SymField& dS0 = one_rate ? P_.dS : dS0_;
     // One contiguous block per thread, as in predict().
-#pragma omp parallel for schedule(static)
-    for (std::size_t i = 0; i < n; ++i) {
-        if (!one_rate) {
-            P_.v.x[i] = v0_.x[i] + hdt * (a0_.x[i] + P_.acc.x[i]);
-            P_.v.y[i] = v0_.y[i] + hdt * (a0_.y[i] + P_.acc.y[i]);
-            P_.v.z[i] = v0_.z[i] + hdt * (a0_.z[i] + P_.acc.z[i]);
+#pragma omp parallel
+    {
+        const double t0 = omp_get_wtime();
+        for (auto [i, i1] = correct_blocks_.block(n); i < i1; ++i) {
+            if (!one_rate) {
+                P_.v.x[i] = v0_.x[i] + hdt * (a0_.x[i] + P_.acc.x[i]);
+                P_.v.y[i] = v0_.y[i] + hdt * (a0_.y[i] + P_.acc.y[i]);
+                P_.v.z[i] = v0_.z[i] + hdt * (a0_.z[i] + P_.acc.z[i]);
+            }
+            P_.rho[i] = step(rho0_[i], drho0[i], P_.drho[i]);
+            P_.e[i] = step(e0_[i], de0[i], P_.de[i]);
+            if (!h0_.empty()) P_.h[i] = step(h0_[i], dh0[i], P_.dh[i]), bound_h(i);
+            if (P_.failed[i]) P_.rho[i] = std::max(P_.rho[i], mat.stress_free_density(P_.e[i]));
+            if (G > 0.0 && !P_.failed[i]) {
+                Sym6 trial;
+                for (int c = 0; c < 6; ++c) trial[c] = step(S0_.c[c][i], dS0.c[c][i], P_.dS.c[c][i]);
+                const ReturnResult rr = radial_return(
+                    return_model(i), trial, epsp0_[i], power(i), G, dt, mat.temperature(P_.e[i]),
+                    P_.eps_rate[i] * dt);  // the last step's rate: a close Newton start
+                P_.S.set(i, rr.S);
+                P_.eps_p[i] = epsp0_[i] + rr.deps;
+                P_.eps_rate[i] = rr.deps / dt;
+            }
         }
-        P_.rho[i] = step(rho0_[i], drho0[i], P_.drho[i]);
-        P_.e[i] = step(e0_[i], de0[i], P_.de[i]);
-        if (!h0_.empty()) P_.h[i] = step(h0_[i], dh0[i], P_.dh[i]), bound_h(i);
-        if (P_.failed[i]) P_.rho[i] = std::max(P_.rho[i], mat.stress_free_density(P_.e[i]));
-        if (G > 0.0 && !P_.failed[i]) {
-            Sym6 trial;
-            for (int c = 0; c < 6; ++c) trial[c] = step(S0_.c[c][i], dS0.c[c][i], P_.dS.c[c][i]);
-            const ReturnResult rr =
-                radial_return(return_model(i), trial, epsp0_[i], power(i), G, dt, mat.temperature(P_.e[i]),
-                              P_.eps_rate[i] * dt);  // the last step's rate: a close Newton start
-            P_.S.set(i, rr.S);
-            P_.eps_p[i] = epsp0_[i] + rr.deps;
-            P_.eps_rate[i] = rr.deps / dt;
-        }
+        correct_blocks_.record(omp_get_wtime() - t0);
     }
+    correct_blocks_.rebalance();
 }
 
 void Propagator::fracture() {

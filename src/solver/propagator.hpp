@@ -19,6 +19,7 @@
 #include <string>
 #include <vector>
 
+#include "core/balanced_blocks.hpp"
 #include "core/cell_grid.hpp"
 #include "core/neighbor_list.hpp"
 #include "core/particles.hpp"
@@ -162,6 +163,9 @@ private:
     // where the particle flows): most returns are elastic checks, and this is their pow.
     Field pw_, pw_eps_;
     double power(std::size_t i) const { return pw_.empty() ? 0.0 : pw_[i]; }
+    // The predictor's and corrector's blocks of reals, cut by the threads' times: the plastic returns
+    // crowd into the impact zone, one thread's block, and later into the particles just yielding.
+    BalancedBlocks predict_blocks_, correct_blocks_;
     /// The largest pair support now [m]: 2 h, or with variable h twice the largest h of the reals.
     double support() const;
     /// Distance from a plane within which a particle has ghosts, and the list radius: support + skin.
