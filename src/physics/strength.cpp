@@ -35,8 +35,9 @@ const BinomialSeries& series_for(double n) {
     if (!(n == series_n)) series = BinomialSeries(n), series_n = n;
     return series;
 }
-constexpr double kSeriesMax = 1e-2;  // largest deps / eps_p the series is used for
-constexpr double kSeriesMaxN = 2.0;  // largest exponent n it is used for
+constexpr double kSeriesMax = 1e-2;      // largest deps / eps_p the series is used for
+constexpr double kSeriesMaxN = 2.0;      // largest exponent n it is used for
+constexpr double kNewtonStepTol = 1e-5;  // a Newton step this small, relative to d, ends the iteration
 }  // namespace
 
 ReturnResult radial_return(const YieldModel& ym, const Sym6& S_trial, double eps_p, double pw0, double G,
@@ -109,7 +110,15 @@ ReturnResult radial_return(const YieldModel& ym, const Sym6& S_trial, double eps
             hi = d;
         if (std::abs(gd) <= 1e-12 * J) break;
         double next = d - gd / slope;
-        if (!(next > lo && next < hi)) next = 0.5 * (lo + hi);
+        if (!(next > lo && next < hi)) {
+            next = 0.5 * (lo + hi);
+        } else if (std::abs(next - d) <= kNewtonStepTol * next) {
+            // Newton converges quadratically: after a step s its error is of order s^2 |g'' / 2 g'|, at
+            // most about s^2 / d from the rate term's log, so ~1e-10 d here (the |g| test above leaves up
+            // to 1e-12 J / 3 G, a larger share of a small d), and the confirming evaluation is spared.
+            d = next;
+            break;
+        }
         if (hi - lo <= 1e-15 * hi) break;
         d = next;
     }

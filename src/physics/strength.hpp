@@ -86,7 +86,8 @@ ReturnResult radial_return(const YieldModel& ym, const Sym6& S_trial, double eps
 /// particle flows) skip the pow of the elastic check. Results are identical. deps_guess > 0 starts the
 /// Newton iteration there instead of at the rate-free estimate: the last step's increment of a flowing
 /// particle is close, so the iteration converges in fewer steps (same tolerance; the root differs at
-/// round-off only).
+/// round-off only). The iteration ends at |g| <= 1e-12 J or once a Newton step is below 1e-5 of the
+/// increment (its error then ~1e-10 of it), which spares most returns their third evaluation.
 ReturnResult radial_return(const YieldModel& ym, const Sym6& S_trial, double eps_p, double pw0, double G,
                            double dt, double T, double deps_guess = 0.0);
 

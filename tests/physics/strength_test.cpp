@@ -3,6 +3,8 @@
  *  Y = (A + B eps^n)(1 + C ln(rate/eps0))(1 - T*^m) with the DESIGN 5 constants. */
 #include <gtest/gtest.h>
 
+#include <algorithm>
+
 #include <cmath>
 
 #include "physics/strength.hpp"
@@ -117,6 +119,27 @@ TEST(RadialReturn, SeriesHardeningOfAFlowedParticleMatchesPow) {
     const auto r = radial_return(y, S, eps_p, G, dt, T);
     EXPECT_NEAR(r.deps, d_star, 2e-12 * J / (3.0 * G));
     EXPECT_NEAR(von_mises(r.S), y.yield(eps_p + r.deps, r.deps / dt, T), 2e-12 * J);
+}
+
+// The Newton step rule (a step below 1e-5 of the increment ends the iteration) against roots built by
+// construction, as above: J = Y(eps_p + d*, d*/dt, T) + 3 G d* with Y from YieldModel::yield (pow), for
+// increments inside the series range and beyond it, from the close starts the propagator gives (the last
+// step's increment) and from the default start. Quadratic convergence puts the error after a step s at
+// ~s^2 / d, so within 1e-10 d* (and the |g| test's 2e-12 J / 3G where that is larger).
+TEST(RadialReturn, NewtonStepRuleLandsOnTheRoot) {
+    const YieldModel y = al_jc();
+    const double G = 27.3e9, dt = 1e-8, eps_p = 0.05, T = 350.0;
+    for (const double d_star : {2e-6, 3e-5, 4e-4, 6e-3}) {
+        const double J = y.yield(eps_p + d_star, d_star / dt, T) + 3.0 * G * d_star;
+        const Sym6 S{J / 1.5, -J / 3.0, -J / 3.0, 0, 0, 0};
+        const double tol = std::max(1e-10 * d_star, 2e-12 * J / (3.0 * G));
+        for (const double f : {0.0, 0.9, 0.99, 0.999, 1.0001, 1.01}) {
+            const auto r = radial_return(y, S, eps_p, y.power(eps_p), G, dt, T, f * d_star);
+            EXPECT_NEAR(r.deps, d_star, tol) << d_star << " " << f;
+            EXPECT_NEAR(von_mises(r.S), J - 3.0 * G * d_star, 3.0 * G * tol + 1e-15 * J)
+                << d_star << " " << f;
+        }
+    }
 }
 
 // A particle starting to flow (eps_p = 0, no Newton start) 0.8 % past A: the rate term takes up the excess
