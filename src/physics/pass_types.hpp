@@ -13,6 +13,7 @@
 #include <new>
 #include <vector>
 
+#include "core/balanced_blocks.hpp"
 #include "core/heap_bytes.hpp"
 #include "core/kernel.hpp"
 #include "core/neighbor_list.hpp"
@@ -187,6 +188,9 @@ struct PassWorkspace {
     std::vector<std::uint32_t> keep_off;
     std::vector<std::uint32_t> pair_n;
     const NeighborList* list = nullptr;
+    /// Each thread's block of reals in the vectorised pair loops of pass 1 and pass 2, cut by the threads'
+    /// last times: pass 2 finds a particle's pairs by its index (pairs()), whichever thread pass 1 gave it.
+    BalancedBlocks gradient_blocks, force_blocks;
     double h_max = 0.0;  ///< variable h: the largest h of reals and ghosts in the last pass 1 [m]
 
     /// Particle i's pairs, found in the block that holds them.

@@ -115,8 +115,8 @@ std::array<double, 6> particle_art_stress(const Particles& P, const SphParams& s
 
 /// The pass-2 loop over the reals (inside a parallel region), with or without the hourglass penalty.
 template <bool ArtStress>
-void run_force_pair_sums(Particles& P, const SphParams& sp, const PassWorkspace& ws, Field& mu_max,
-                         double penalty_step, Isa isa) {
+void run_force_pair_sums(Particles& P, const SphParams& sp, const PassWorkspace& ws, BalancedBlocks& blocks,
+                         Field& mu_max, double penalty_step, Isa isa) {
     const std::size_t n = P.n_real;
     if (sp.hourglass > 0.0) {
 #pragma omp for schedule(static)
@@ -127,8 +127,10 @@ void run_force_pair_sums(Particles& P, const SphParams& sp, const PassWorkspace&
         for (std::size_t i = 0; i < n; ++i) mu_max[i] = force_pair_sum<ArtStress, false>(P, sp, ws, i, 0.0);
     } else {
         // The fragmentation runs: the vectorised kernel, one contiguous block per thread.
-        const auto [i0, i1] = thread_block(n);
+        const auto [i0, i1] = blocks.block(n);
+        const double t0 = omp_get_wtime();
         force_block(isa, P, sp, ws, mu_max, i0, i1);
+        blocks.record(omp_get_wtime() - t0);
     }
 }
 
@@ -170,9 +172,12 @@ void gradient_pass(Particles& P, const NeighborList& nl, const SphParams& sp, Pa
         ws.pair_blocks.resize(static_cast<std::size_t>(omp_get_num_threads()));
         // One contiguous block per thread, and its pairs in a block of their own.
         PairBlock& out = ws.pair_blocks[static_cast<std::size_t>(omp_get_thread_num())];
-        std::tie(out.i0, out.i1) = thread_block(n);
+        std::tie(out.i0, out.i1) = ws.gradient_blocks.block(n);
+        const double t0 = omp_get_wtime();
         gradient_block(isa, P, nl, sp, ws, out);
+        ws.gradient_blocks.record(omp_get_wtime() - t0);
     }
+    ws.gradient_blocks.rebalance();
 }
 
 void force_pass(Particles& P, const SphParams& sp, PassWorkspace& ws, Field& mu_max, double penalty_step) {
@@ -211,11 +216,12 @@ void force_pass(Particles& P, const SphParams& sp, PassWorkspace& ws, Field& mu_
                 ws.art[g] = {R[0], mirror_sign(f, 0, 1) * R[1], mirror_sign(f, 0, 2) * R[2],
                              R[3], mirror_sign(f, 1, 2) * R[4], R[5]};
             }
-            run_force_pair_sums<true>(P, sp, ws, mu_max, penalty_step, isa);
+            run_force_pair_sums<true>(P, sp, ws, ws.force_blocks, mu_max, penalty_step, isa);
         } else {
-            run_force_pair_sums<false>(P, sp, ws, mu_max, penalty_step, isa);
+            run_force_pair_sums<false>(P, sp, ws, ws.force_blocks, mu_max, penalty_step, isa);
         }
     }
+    ws.force_blocks.rebalance();
 }
 
 }  // namespace fragsph
