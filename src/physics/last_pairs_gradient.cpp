@@ -5,7 +5,6 @@
  *  9 sums in the 8 fixed lanes, each pair in the lane pass 1 summed it in and by pass 1's operations, so
  *  every level gives pass 1's bits: at AVX2 and AVX-512 the records transposed four at a time straight into
  *  register sums, and one scalar pair term (add_pair) for what that leaves and for the baseline. */
-#include "core/thread_block.hpp"
 #include "physics/gather_avx2.hpp"
 #include "physics/pair_indices.hpp"
 #include "physics/pair_lanes.hpp"
@@ -164,7 +163,8 @@ void gradient_on_last_pairs(const Particles& P, const SphParams& sp, PassWorkspa
     const std::size_t n = P.n_real;
 #pragma omp parallel
     {
-        const auto [i0, i1] = thread_block(n);
+        const auto [i0, i1] = ws.last_pairs_blocks.block(n);
+        const double t0 = omp_get_wtime();
         if (i0 < i1) {
 #if FRAGSPH_ISA_LEVELS
             if (isa == Isa::V4)
@@ -175,7 +175,9 @@ void gradient_on_last_pairs(const Particles& P, const SphParams& sp, PassWorkspa
 #endif
                 block_baseline(P, sp, ws, L, i0, i1);
         }
+        ws.last_pairs_blocks.record(omp_get_wtime() - t0);
     }
+    ws.last_pairs_blocks.rebalance();
     (void)isa;
 }
 

@@ -190,7 +190,7 @@ struct PassWorkspace {
     const NeighborList* list = nullptr;
     /// Each thread's block of reals in the vectorised pair loops of pass 1 and pass 2, cut by the threads'
     /// last times: pass 2 finds a particle's pairs by its index (pairs()), whichever thread pass 1 gave it.
-    BalancedBlocks gradient_blocks, force_blocks;
+    BalancedBlocks gradient_blocks, force_blocks, last_pairs_blocks;  // the last: gradient_on_last_pairs
     double h_max = 0.0;  ///< variable h: the largest h of reals and ghosts in the last pass 1 [m]
 
     /// Particle i's pairs, found in the block that holds them.

@@ -2,7 +2,6 @@
  *  @brief Per-particle kernels of the two SPH passes and their OpenMP drivers. */
 #include "physics/sph_passes.hpp"
 
-#include "core/thread_block.hpp"
 #include "physics/force_pairs.hpp"
 #include "physics/gradient_pairs.hpp"
 #include "physics/pair_terms.hpp"
