@@ -214,8 +214,10 @@ void Propagator::predict(double dt, bool half_kick) {
     // result.
 #pragma omp parallel
     {
+        // The clock starts after block(), whose barrier would count a thread's wait for the others.
+        const auto [i0, i1] = predict_blocks_.block(n);
         const double t0 = omp_get_wtime();
-        for (auto [i, i1] = predict_blocks_.block(n); i < i1; ++i) {
+        for (std::size_t i = i0; i < i1; ++i) {
             P_.r.x[i] += dt * v0_.x[i] + 0.5 * dt * dt * a0_.x[i];
             P_.r.y[i] += dt * v0_.y[i] + 0.5 * dt * dt * a0_.y[i];
             P_.r.z[i] += dt * v0_.z[i] + 0.5 * dt * dt * a0_.z[i];
@@ -254,8 +256,10 @@ void Propagator::correct(double dt, bool one_rate) {
     // One contiguous block per thread, as in predict().
 #pragma omp parallel
     {
+        // The clock starts after block(), whose barrier would count a thread's wait for the others.
+        const auto [i0, i1] = correct_blocks_.block(n);
         const double t0 = omp_get_wtime();
-        for (auto [i, i1] = correct_blocks_.block(n); i < i1; ++i) {
+        for (std::size_t i = i0; i < i1; ++i) {
             if (!one_rate) {
                 P_.v.x[i] = v0_.x[i] + hdt * (a0_.x[i] + P_.acc.x[i]);
                 P_.v.y[i] = v0_.y[i] + hdt * (a0_.y[i] + P_.acc.y[i]);

@@ -10,8 +10,8 @@
 namespace fragsph {
 namespace {
 
-// One pass of a loop over [0, n) on nt threads whose particle i costs cost[i] "seconds"; returns the
-// threads' blocks as [i0, i1) pairs, checking each thread's block against the others'.
+// One pass of a loop over [0, n) on nt threads whose particle i costs cost[i] "seconds" (recorded as the
+// thread's time), then the rebalance; returns the threads' blocks as [i0, i1) pairs.
 std::vector<std::pair<std::size_t, std::size_t>> pass(BalancedBlocks& b, std::size_t n, int nt,
                                                       const std::vector<double>& cost) {
     std::vector<std::pair<std::size_t, std::size_t>> blocks(static_cast<std::size_t>(nt));
