@@ -7,14 +7,14 @@
 #include <vector>
 
 #include "core/heap_bytes.hpp"
+#include "core/staggered_allocator.hpp"
 #include "core/tensor.hpp"
 
 namespace fragsph {
 
-/// One per-particle array of reals. The default allocator is kept on purpose: with 64-byte aligned arrays
-/// the constitutive update, which streams ~40 of them, ran 40 % slower at N = 17269 on one thread
-/// (docs/performance.md).
-using Field = std::vector<double>;
+/// One per-particle array of reals, each at its own cache line within a page (StaggeredAllocator): loops
+/// that stream ~40 of them at one index would otherwise map them all to one L1 set.
+using Field = StaggeredVector<double>;
 
 /// Three components of a vector field, one contiguous array each.
 struct VecField {

@@ -33,8 +33,8 @@ public:
     void pod(const T& x) {
         out_.append(reinterpret_cast<const char*>(&x), sizeof(T));
     }
-    template <class T>
-    void vec(const std::vector<T>& v, std::size_t n) {
+    template <class T, class A>
+    void vec(const std::vector<T, A>& v, std::size_t n) {
         const std::uint64_t k = std::min<std::size_t>(v.size(), n);
         pod(k);
         out_.append(reinterpret_cast<const char*>(v.data()), k * sizeof(T));
@@ -60,8 +60,8 @@ public:
         at_ += sizeof(T);
         return x;
     }
-    template <class T>
-    void vec(std::vector<T>& v) {
+    template <class T, class A>
+    void vec(std::vector<T, A>& v) {
         const auto k = pod<std::uint64_t>();
         need(k * sizeof(T));
         v.resize(k);

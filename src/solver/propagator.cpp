@@ -17,8 +17,8 @@ namespace fragsph {
 namespace {
 // Parallel copies: the step-start save moves ~200 B per particle, a serial section worth ~10 % of a
 // 2-thread step otherwise.
-template <class T>
-void copy_real(std::vector<T>& dst, const std::vector<T>& src, std::size_t n) {
+template <class T, class A>
+void copy_real(std::vector<T, A>& dst, const std::vector<T, A>& src, std::size_t n) {
     dst.resize(n);
     const T* from = src.data();
     T* to = dst.data();

@@ -73,8 +73,8 @@ void vary_h(Set& s, unsigned seed) {
     g.build(s.P.r.x, s.P.r.y, s.P.r.z, reach);
     s.nl.build(s.P, g, reach);
 }
-template <class T>
-bool same_bits(const std::vector<T>& a, const std::vector<T>& b) {
+template <class T, class A, class B>
+bool same_bits(const std::vector<T, A>& a, const std::vector<T, B>& b) {
     return a.size() == b.size() && std::memcmp(a.data(), b.data(), a.size() * sizeof(T)) == 0;
 }
 /// Pass 1 at the baseline level into ref_ws (returned: the particles after it), then at every level this
