@@ -16,7 +16,7 @@ endfunction()
 
 fragsph_test(core_tests core/kernel_test.cpp core/body_test.cpp core/neighbor_test.cpp core/balanced_blocks_test.cpp
              core/staggered_allocator_test.cpp)
-fragsph_test(physics_tests physics/eos_test.cpp physics/strength_test.cpp physics/fracture_test.cpp
+fragsph_test(physics_tests physics/eos_test.cpp physics/strength_test.cpp physics/return_batch_test.cpp physics/fracture_test.cpp
   physics/isa_levels_test.cpp
   physics/sph_passes_test.cpp physics/variable_h_test.cpp physics/hourglass_penalty_test.cpp physics/symmetry_planes_test.cpp
   physics/stress_rate_test.cpp
