@@ -2,18 +2,20 @@
  *  @brief Constitutive update, templated on the EOS so the inner loop has no dispatch. */
 #include "physics/constitutive.hpp"
 
+#include <omp.h>
+
 #include <cmath>
+#include <tuple>
 
 namespace fragsph {
 
 namespace {
 
 template <class Eos>
-void update(Particles& P, const Material& mat, const Eos& eos, bool density_form, PassRecords& records) {
-    const std::size_t n = P.n_real;
+void update(Particles& P, const Material& mat, const Eos& eos, bool density_form, PassRecords& records,
+            std::size_t i0, std::size_t i1) {
     const double G = mat.shear_modulus();
-#pragma omp parallel for schedule(static)
-    for (std::size_t i = 0; i < n; ++i) {
+    for (std::size_t i = i0; i < i1; ++i) {
         const double rho = P.rho[i];
         const bool failed = P.failed[i] != 0;
         const double p_eos = eos.pressure(rho, P.e[i]);
@@ -54,11 +56,27 @@ void update(Particles& P, const Material& mat, const Eos& eos, bool density_form
 
 }  // namespace
 
-void constitutive_pass(Particles& P, const Material& mat, bool density_form, PassRecords& records) {
-    if (mat.eos_kind == EosKind::MieGruneisen)
-        update(P, mat, mat.mg, density_form, records);
-    else
-        update(P, mat, mat.linear, density_form, records);
+void constitutive_pass(Particles& P, const Material& mat, bool density_form, PassRecords& records,
+                       BalancedBlocks* blocks) {
+    const std::size_t n = P.n_real;
+#pragma omp parallel
+    {
+        std::size_t i0 = 0, i1 = 0;
+        if (blocks) {
+            std::tie(i0, i1) = blocks->block(n);
+        } else {
+            const auto nt = static_cast<std::size_t>(omp_get_num_threads());
+            const auto t = static_cast<std::size_t>(omp_get_thread_num());
+            i0 = n * t / nt, i1 = n * (t + 1) / nt;
+        }
+        const double t0 = omp_get_wtime();
+        if (mat.eos_kind == EosKind::MieGruneisen)
+            update(P, mat, mat.mg, density_form, records, i0, i1);
+        else
+            update(P, mat, mat.linear, density_form, records, i0, i1);
+        if (blocks) blocks->record(omp_get_wtime() - t0);
+    }
+    if (blocks) blocks->rebalance();
 }
 
 void put_stress(PassRecords& records, std::size_t i, const Mat3& T) {

@@ -4,6 +4,7 @@
  *  stress power sigma : L / rho of de/dt. */
 #pragma once
 
+#include "core/balanced_blocks.hpp"
 #include "core/particles.hpp"
 #include "physics/material.hpp"
 #include "physics/pass_types.hpp"
@@ -14,7 +15,10 @@ namespace fragsph {
 /// L, and begins their pass-2 records in `records` (after pass 1, which sized them) with T: sigma C for
 /// the volume form of the momentum equation (sigma where corr is not stored: Particles::keeps_corr),
 /// sigma / rho^2 for the density form (SphParams::density_form).
-void constitutive_pass(Particles& P, const Material& mat, bool density_form, PassRecords& records);
+/// With blocks, each thread takes the block of reals they give it (their cut points follow the threads'
+/// times: the compressed impact zone's EOS costs more than the rest), else an equal share; the same bits.
+void constitutive_pass(Particles& P, const Material& mat, bool density_form, PassRecords& records,
+                       BalancedBlocks* blocks = nullptr);
 
 /// Begins particle i's pass-2 record in `records` with its T (row-major, as ForceNode::T).
 void put_stress(PassRecords& records, std::size_t i, const Mat3& T);

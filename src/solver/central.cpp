@@ -70,7 +70,8 @@ void Propagator::step_central() {
                 L_start_.c[c][i] = b;
                 P_.L.c[c][i] = 0.5 * (a + b);  // the mid-step L
             }
-        constitutive_pass(P_, cfg_.material, cfg_.sph.density_form, ws_.records);  // rates at the start
+        constitutive_pass(P_, cfg_.material, cfg_.sph.density_form, ws_.records,
+                          &constitutive_blocks_);  // rates at the start
     }
     {
         auto s = timers_.scope(Phase::Integrate);
@@ -81,7 +82,8 @@ void Propagator::step_central() {
     {
         auto s = timers_.scope(Phase::Constitutive);
         P_.L = L_start_;  // L_b, for the new stress's power and the rate of the next return
-        constitutive_pass(P_, cfg_.material, cfg_.sph.density_form, ws_.records);  // the new state's stress
+        constitutive_pass(P_, cfg_.material, cfg_.sph.density_form, ws_.records,
+                          &constitutive_blocks_);  // the new state's stress
 #pragma omp parallel for schedule(static)
         for (std::size_t i = 0; i < n; ++i) {
             de0_[i] -= 0.5 * P_.de[i];  // with P.de after pass 2: the mean of the two powers

@@ -139,7 +139,7 @@ void Propagator::evaluate(double step_dt) {
     lists_and_gradient();
     {
         auto s = timers_.scope(Phase::Constitutive);
-        constitutive_pass(P_, cfg_.material, cfg_.sph.density_form, ws_.records);
+        constitutive_pass(P_, cfg_.material, cfg_.sph.density_form, ws_.records, &constitutive_blocks_);
         sync_ghosts(P_, ws_.records, cfg_.sph.hourglass > 0.0);
     }
     {

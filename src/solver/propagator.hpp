@@ -166,6 +166,7 @@ private:
     // The predictor's and corrector's blocks of reals, cut by the threads' times: the plastic returns
     // crowd into the impact zone, one thread's block, and later into the particles just yielding.
     BalancedBlocks predict_blocks_, correct_blocks_;
+    BalancedBlocks constitutive_blocks_;  // the EOS of the compressed impact zone costs more
     /// The largest pair support now [m]: 2 h, or with variable h twice the largest h of the reals.
     double support() const;
     /// Distance from a plane within which a particle has ghosts, and the list radius: support + skin.
