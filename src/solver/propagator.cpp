@@ -218,10 +218,8 @@ void Propagator::predict(double dt, bool half_kick) {
         // The clock starts after block(), whose barrier would count a thread's wait for the others.
         const auto [i0, i1] = predict_blocks_.block(n);
         const double t0 = omp_get_wtime();
-        ReturnBatch returns;  // the block's returns, a batch at a time (the same bits as one by one)
-        auto take_returns = [&] {
-            returns.run([&](std::size_t i, const ReturnResult& rr) { P_.S.set(i, rr.S); });
-        };
+        ReturnBatch returns;  // the block's plastic returns, a batch at a time (the same bits as one by one)
+        auto done = [&](std::size_t i, const ReturnResult& rr) { P_.S.set(i, rr.S); };
         for (std::size_t i = i0; i < i1; ++i) {
             P_.r.x[i] += dt * v0_.x[i] + 0.5 * dt * dt * a0_.x[i];
             P_.r.y[i] += dt * v0_.y[i] + 0.5 * dt * dt * a0_.y[i];
@@ -237,11 +235,11 @@ void Propagator::predict(double dt, bool half_kick) {
                 Sym6 trial;
                 for (int c = 0; c < 6; ++c) trial[c] = S0_.c[c][i] + dt * dS0_.c[c][i];
                 returns.add(i, return_model(i), trial, epsp0_[i], power(i), G, dt, mat.temperature(P_.e[i]),
-                            P_.eps_rate[i] * dt);
-                if (returns.full()) take_returns();
+                            P_.eps_rate[i] * dt, done);
+                if (returns.full()) returns.run(done);
             }
         }
-        take_returns();
+        returns.run(done);
         predict_blocks_.record(omp_get_wtime() - t0);
     }
     predict_blocks_.rebalance();
@@ -266,12 +264,10 @@ void Propagator::correct(double dt, bool one_rate) {
         const auto [i0, i1] = correct_blocks_.block(n);
         const double t0 = omp_get_wtime();
         ReturnBatch returns;  // as in predict()
-        auto take_returns = [&] {
-            returns.run([&](std::size_t i, const ReturnResult& rr) {
-                P_.S.set(i, rr.S);
-                P_.eps_p[i] = epsp0_[i] + rr.deps;
-                P_.eps_rate[i] = rr.deps / dt;
-            });
+        auto done = [&](std::size_t i, const ReturnResult& rr) {
+            P_.S.set(i, rr.S);
+            P_.eps_p[i] = epsp0_[i] + rr.deps;
+            P_.eps_rate[i] = rr.deps / dt;
         };
         for (std::size_t i = i0; i < i1; ++i) {
             if (!one_rate) {
@@ -287,11 +283,11 @@ void Propagator::correct(double dt, bool one_rate) {
                 Sym6 trial;
                 for (int c = 0; c < 6; ++c) trial[c] = step(S0_.c[c][i], dS0.c[c][i], P_.dS.c[c][i]);
                 returns.add(i, return_model(i), trial, epsp0_[i], power(i), G, dt, mat.temperature(P_.e[i]),
-                            P_.eps_rate[i] * dt);  // the last step's rate: a close Newton start
-                if (returns.full()) take_returns();
+                            P_.eps_rate[i] * dt, done);  // the last step's rate: a close Newton start
+                if (returns.full()) returns.run(done);
             }
         }
-        take_returns();
+        returns.run(done);
         correct_blocks_.record(omp_get_wtime() - t0);
     }
     correct_blocks_.rebalance();

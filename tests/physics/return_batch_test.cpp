@@ -65,13 +65,16 @@ TEST(ReturnBatch, EachReturnIsRadialReturnToTheBit) {
         ReturnBatch batch;
         std::vector<ReturnResult> got(problems.size());
         std::vector<int> seen(problems.size(), 0);
-        auto take = [&] { batch.run([&](std::size_t i, const ReturnResult& r) { got[i] = r, ++seen[i]; }); };
+        auto record = [&](std::size_t i, const ReturnResult& r) { got[i] = r, ++seen[i]; };
         for (std::size_t i = 0; i < problems.size(); ++i) {
             const Problem& p = problems[i];
-            batch.add(i, p.ym, p.S, p.eps_p, p.pw0, G, dt, p.T, p.guess);
-            if (batch.full() || (i + 1) % fill == 0) take();
+            YieldModel model =
+                p.ym;  // a temporary, as the propagator's return_model(i) is: the batch copies it
+            batch.add(i, model, p.S, p.eps_p, p.pw0, G, dt, p.T, p.guess, record);
+            model.A = model.B = -1.0;
+            if (batch.full() || (i + 1) % fill == 0) batch.run(record);
         }
-        take();
+        batch.run(record);
         for (std::size_t i = 0; i < problems.size(); ++i) {
             ASSERT_EQ(seen[i], 1) << "problem " << i;
             ASSERT_TRUE(same_bits(got[i], alone[i])) << "problem " << i << " in batches of " << fill;
