@@ -33,6 +33,15 @@ public:
     void record(double seconds) {
         seconds_[static_cast<std::size_t>(omp_get_thread_num())] = seconds;
     }
+    /// block(n), then f(i0, i1) on it, timed and recorded, inside a parallel region. The clock starts after
+    /// block(), whose barrier would otherwise count a thread's wait for the others as its work.
+    template <class F>
+    void timed(std::size_t n, F&& f) {
+        const auto [i0, i1] = block(n);
+        const double t0 = omp_get_wtime();
+        f(i0, i1);
+        record(omp_get_wtime() - t0);
+    }
     /// After the region: the next cuts give each thread the particles it would have done in the mean time,
     /// at its block's measured rate, half-way from the present cuts (a damped step, since the cost is not
     /// even within a block and the clock is noisy).

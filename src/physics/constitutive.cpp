@@ -2,10 +2,9 @@
  *  @brief Constitutive update, templated on the EOS so the inner loop has no dispatch. */
 #include "physics/constitutive.hpp"
 
-#include <omp.h>
-
 #include <cmath>
-#include <tuple>
+
+#include "core/thread_block.hpp"
 
 namespace fragsph {
 
@@ -59,22 +58,20 @@ void update(Particles& P, const Material& mat, const Eos& eos, bool density_form
 void constitutive_pass(Particles& P, const Material& mat, bool density_form, PassRecords& records,
                        BalancedBlocks* blocks) {
     const std::size_t n = P.n_real;
-#pragma omp parallel
-    {
-        std::size_t i0 = 0, i1 = 0;
-        if (blocks) {
-            std::tie(i0, i1) = blocks->block(n);
-        } else {
-            const auto nt = static_cast<std::size_t>(omp_get_num_threads());
-            const auto t = static_cast<std::size_t>(omp_get_thread_num());
-            i0 = n * t / nt, i1 = n * (t + 1) / nt;
-        }
-        const double t0 = omp_get_wtime();
+    auto block = [&](std::size_t i0, std::size_t i1) {
         if (mat.eos_kind == EosKind::MieGruneisen)
             update(P, mat, mat.mg, density_form, records, i0, i1);
         else
             update(P, mat, mat.linear, density_form, records, i0, i1);
-        if (blocks) blocks->record(omp_get_wtime() - t0);
+    };
+#pragma omp parallel
+    {
+        if (blocks) {
+            blocks->timed(n, block);
+        } else {
+            const auto [i0, i1] = thread_block(n);
+            block(i0, i1);
+        }
     }
     if (blocks) blocks->rebalance();
 }

@@ -163,19 +163,18 @@ void gradient_on_last_pairs(const Particles& P, const SphParams& sp, PassWorkspa
     const std::size_t n = P.n_real;
 #pragma omp parallel
     {
-        const auto [i0, i1] = ws.last_pairs_blocks.block(n);
-        const double t0 = omp_get_wtime();
-        if (i0 < i1) {
+        ws.last_pairs_blocks.timed(n, [&](std::size_t i0, std::size_t i1) {
+            if (i0 < i1) {
 #if FRAGSPH_ISA_LEVELS
-            if (isa == Isa::V4)
-                block_v4(P, sp, ws, L, i0, i1);
-            else if (isa == Isa::V3)
-                block_v3(P, sp, ws, L, i0, i1);
-            else
+                if (isa == Isa::V4)
+                    block_v4(P, sp, ws, L, i0, i1);
+                else if (isa == Isa::V3)
+                    block_v3(P, sp, ws, L, i0, i1);
+                else
 #endif
-                block_baseline(P, sp, ws, L, i0, i1);
-        }
-        ws.last_pairs_blocks.record(omp_get_wtime() - t0);
+                    block_baseline(P, sp, ws, L, i0, i1);
+            }
+        });
     }
     ws.last_pairs_blocks.rebalance();
     (void)isa;

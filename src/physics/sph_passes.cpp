@@ -126,10 +126,7 @@ void run_force_pair_sums(Particles& P, const SphParams& sp, const PassWorkspace&
         for (std::size_t i = 0; i < n; ++i) mu_max[i] = force_pair_sum<ArtStress, false>(P, sp, ws, i, 0.0);
     } else {
         // The fragmentation runs: the vectorised kernel, one contiguous block per thread.
-        const auto [i0, i1] = blocks.block(n);
-        const double t0 = omp_get_wtime();
-        force_block(isa, P, sp, ws, mu_max, i0, i1);
-        blocks.record(omp_get_wtime() - t0);
+        blocks.timed(n, [&](std::size_t i0, std::size_t i1) { force_block(isa, P, sp, ws, mu_max, i0, i1); });
     }
 }
 
@@ -171,10 +168,10 @@ void gradient_pass(Particles& P, const NeighborList& nl, const SphParams& sp, Pa
         ws.pair_blocks.resize(static_cast<std::size_t>(omp_get_num_threads()));
         // One contiguous block per thread, and its pairs in a block of their own.
         PairBlock& out = ws.pair_blocks[static_cast<std::size_t>(omp_get_thread_num())];
-        std::tie(out.i0, out.i1) = ws.gradient_blocks.block(n);
-        const double t0 = omp_get_wtime();
-        gradient_block(isa, P, nl, sp, ws, out);
-        ws.gradient_blocks.record(omp_get_wtime() - t0);
+        ws.gradient_blocks.timed(n, [&](std::size_t i0, std::size_t i1) {
+            out.i0 = i0, out.i1 = i1;
+            gradient_block(isa, P, nl, sp, ws, out);
+        });
     }
     ws.gradient_blocks.rebalance();
 }

@@ -215,32 +215,31 @@ void Propagator::predict(double dt, bool half_kick) {
     // result.
 #pragma omp parallel
     {
-        // The clock starts after block(), whose barrier would count a thread's wait for the others.
-        const auto [i0, i1] = predict_blocks_.block(n);
-        const double t0 = omp_get_wtime();
-        ReturnBatch returns;  // the block's plastic returns, a batch at a time (the same bits as one by one)
-        auto done = [&](std::size_t i, const ReturnResult& rr) { P_.S.set(i, rr.S); };
-        for (std::size_t i = i0; i < i1; ++i) {
-            P_.r.x[i] += dt * v0_.x[i] + 0.5 * dt * dt * a0_.x[i];
-            P_.r.y[i] += dt * v0_.y[i] + 0.5 * dt * dt * a0_.y[i];
-            P_.r.z[i] += dt * v0_.z[i] + 0.5 * dt * dt * a0_.z[i];
-            P_.v.x[i] = v0_.x[i] + kv * a0_.x[i];
-            P_.v.y[i] = v0_.y[i] + kv * a0_.y[i];
-            P_.v.z[i] = v0_.z[i] + kv * a0_.z[i];
-            P_.rho[i] = rho0_[i] + dt * drho0_[i];
-            P_.e[i] = e0_[i] + dt * de0_[i];
-            if (!h0_.empty()) P_.h[i] = h0_[i] + dt * dh0_[i], bound_h(i);
-            if (P_.failed[i]) P_.rho[i] = std::max(P_.rho[i], mat.stress_free_density(P_.e[i]));
-            if (G > 0.0 && !P_.failed[i]) {
-                Sym6 trial;
-                for (int c = 0; c < 6; ++c) trial[c] = S0_.c[c][i] + dt * dS0_.c[c][i];
-                returns.add(i, return_model(i), trial, epsp0_[i], power(i), G, dt, mat.temperature(P_.e[i]),
-                            P_.eps_rate[i] * dt, done);
-                if (returns.full()) returns.run(done);
+        predict_blocks_.timed(n, [&](std::size_t i0, std::size_t i1) {
+            // The block's plastic returns, a batch at a time (the same bits as one by one).
+            ReturnBatch returns;
+            auto done = [&](std::size_t i, const ReturnResult& rr) { P_.S.set(i, rr.S); };
+            for (std::size_t i = i0; i < i1; ++i) {
+                P_.r.x[i] += dt * v0_.x[i] + 0.5 * dt * dt * a0_.x[i];
+                P_.r.y[i] += dt * v0_.y[i] + 0.5 * dt * dt * a0_.y[i];
+                P_.r.z[i] += dt * v0_.z[i] + 0.5 * dt * dt * a0_.z[i];
+                P_.v.x[i] = v0_.x[i] + kv * a0_.x[i];
+                P_.v.y[i] = v0_.y[i] + kv * a0_.y[i];
+                P_.v.z[i] = v0_.z[i] + kv * a0_.z[i];
+                P_.rho[i] = rho0_[i] + dt * drho0_[i];
+                P_.e[i] = e0_[i] + dt * de0_[i];
+                if (!h0_.empty()) P_.h[i] = h0_[i] + dt * dh0_[i], bound_h(i);
+                if (P_.failed[i]) P_.rho[i] = std::max(P_.rho[i], mat.stress_free_density(P_.e[i]));
+                if (G > 0.0 && !P_.failed[i]) {
+                    Sym6 trial;
+                    for (int c = 0; c < 6; ++c) trial[c] = S0_.c[c][i] + dt * dS0_.c[c][i];
+                    returns.add(i, return_model(i), trial, epsp0_[i], power(i), G, dt,
+                                mat.temperature(P_.e[i]), P_.eps_rate[i] * dt, done);
+                    if (returns.full()) returns.run(done);
+                }
             }
-        }
-        returns.run(done);
-        predict_blocks_.record(omp_get_wtime() - t0);
+            returns.run(done);
+        });
     }
     predict_blocks_.rebalance();
 }
@@ -260,35 +259,34 @@ void Propagator::correct(double dt, bool one_rate) {
     // One contiguous block per thread, as in predict().
 #pragma omp parallel
     {
-        // The clock starts after block(), whose barrier would count a thread's wait for the others.
-        const auto [i0, i1] = correct_blocks_.block(n);
-        const double t0 = omp_get_wtime();
-        ReturnBatch returns;  // as in predict()
-        auto done = [&](std::size_t i, const ReturnResult& rr) {
-            P_.S.set(i, rr.S);
-            P_.eps_p[i] = epsp0_[i] + rr.deps;
-            P_.eps_rate[i] = rr.deps / dt;
-        };
-        for (std::size_t i = i0; i < i1; ++i) {
-            if (!one_rate) {
-                P_.v.x[i] = v0_.x[i] + hdt * (a0_.x[i] + P_.acc.x[i]);
-                P_.v.y[i] = v0_.y[i] + hdt * (a0_.y[i] + P_.acc.y[i]);
-                P_.v.z[i] = v0_.z[i] + hdt * (a0_.z[i] + P_.acc.z[i]);
+        correct_blocks_.timed(n, [&](std::size_t i0, std::size_t i1) {
+            ReturnBatch returns;  // as in predict()
+            auto done = [&](std::size_t i, const ReturnResult& rr) {
+                P_.S.set(i, rr.S);
+                P_.eps_p[i] = epsp0_[i] + rr.deps;
+                P_.eps_rate[i] = rr.deps / dt;
+            };
+            for (std::size_t i = i0; i < i1; ++i) {
+                if (!one_rate) {
+                    P_.v.x[i] = v0_.x[i] + hdt * (a0_.x[i] + P_.acc.x[i]);
+                    P_.v.y[i] = v0_.y[i] + hdt * (a0_.y[i] + P_.acc.y[i]);
+                    P_.v.z[i] = v0_.z[i] + hdt * (a0_.z[i] + P_.acc.z[i]);
+                }
+                P_.rho[i] = step(rho0_[i], drho0[i], P_.drho[i]);
+                P_.e[i] = step(e0_[i], de0[i], P_.de[i]);
+                if (!h0_.empty()) P_.h[i] = step(h0_[i], dh0[i], P_.dh[i]), bound_h(i);
+                if (P_.failed[i]) P_.rho[i] = std::max(P_.rho[i], mat.stress_free_density(P_.e[i]));
+                if (G > 0.0 && !P_.failed[i]) {
+                    Sym6 trial;
+                    for (int c = 0; c < 6; ++c) trial[c] = step(S0_.c[c][i], dS0.c[c][i], P_.dS.c[c][i]);
+                    returns.add(i, return_model(i), trial, epsp0_[i], power(i), G, dt,
+                                mat.temperature(P_.e[i]), P_.eps_rate[i] * dt,
+                                done);  // the last step's rate: a close Newton start
+                    if (returns.full()) returns.run(done);
+                }
             }
-            P_.rho[i] = step(rho0_[i], drho0[i], P_.drho[i]);
-            P_.e[i] = step(e0_[i], de0[i], P_.de[i]);
-            if (!h0_.empty()) P_.h[i] = step(h0_[i], dh0[i], P_.dh[i]), bound_h(i);
-            if (P_.failed[i]) P_.rho[i] = std::max(P_.rho[i], mat.stress_free_density(P_.e[i]));
-            if (G > 0.0 && !P_.failed[i]) {
-                Sym6 trial;
-                for (int c = 0; c < 6; ++c) trial[c] = step(S0_.c[c][i], dS0.c[c][i], P_.dS.c[c][i]);
-                returns.add(i, return_model(i), trial, epsp0_[i], power(i), G, dt, mat.temperature(P_.e[i]),
-                            P_.eps_rate[i] * dt, done);  // the last step's rate: a close Newton start
-                if (returns.full()) returns.run(done);
-            }
-        }
-        returns.run(done);
-        correct_blocks_.record(omp_get_wtime() - t0);
+            returns.run(done);
+        });
     }
     correct_blocks_.rebalance();
 }
